@@ -1,6 +1,8 @@
 // Speed of mmas-ls (docs/mmas-ls.md) on a few Chao instances and ch150 (FR = CD).
 //   BM_LocalSearchFromAnt/<instance>   one ant construction + full local search (the unit of work)
 //   BM_RuinAndRecreate/<instance>      one iterated-local-search step from a local optimum
+//   BM_Recombination/<instance>/<N>    one route-pool recombination (CBC max coverage) over the
+//                                      routes of local optima, pool capped at N routes
 //   BM_DefaultRun/<instance>           a whole default run, single-threaded, seed 1
 // Counters: score reached, and for the default run the iterations it took.
 #include <benchmark/benchmark.h>
@@ -12,6 +14,7 @@
 #include "solvers/mmas_ls/colony.h"
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/mmas_ls_solver.h"
+#include "solvers/mmas_ls/route_pool.h"
 
 namespace uavcover {
 namespace {
@@ -28,13 +31,23 @@ Instance load(const std::string& spec) {
 
 const char* const kInstances[] = {"p4.3.j", "p5.4.n", "p7.2.e", "p7.4.t", "ch150/3", "ch150/7"};
 
+// An instance with a fresh colony (trails at tau_max) and the default local search.
+struct Setup {
+  explicit Setup(const std::string& spec)
+      : instance(load(spec)), colony(instance, params), search(instance, params.neighbours) {
+    colony.reset(1);
+    colony.prepare();
+  }
+  Instance instance;
+  MmasLsParams params;
+  mmas_ls::Colony colony;
+  mmas_ls::LocalSearch search;
+};
+
 void BM_LocalSearchFromAnt(benchmark::State& state, const std::string& spec) {
-  const Instance instance = load(spec);
-  const MmasLsParams params;
-  mmas_ls::Colony colony(instance, params);
-  colony.reset(1);
-  colony.prepare();
-  const mmas_ls::LocalSearch search(instance, params.neighbours);
+  Setup setup(spec);
+  const mmas_ls::Colony& colony = setup.colony;
+  const mmas_ls::LocalSearch& search = setup.search;
   std::uint64_t index = 0;
   double score = 0.0;
   for (auto _ : state) {
@@ -48,12 +61,10 @@ void BM_LocalSearchFromAnt(benchmark::State& state, const std::string& spec) {
 }
 
 void BM_RuinAndRecreate(benchmark::State& state, const std::string& spec) {
-  const Instance instance = load(spec);
-  const MmasLsParams params;
-  mmas_ls::Colony colony(instance, params);
-  colony.reset(1);
-  colony.prepare();
-  const mmas_ls::LocalSearch search(instance, params.neighbours);
+  Setup setup(spec);
+  const MmasLsParams& params = setup.params;
+  const mmas_ls::Colony& colony = setup.colony;
+  const mmas_ls::LocalSearch& search = setup.search;
   Rng start_rng(7);
   mmas_ls::Plan start = colony.construct(start_rng);
   search.run(start);
@@ -68,6 +79,37 @@ void BM_RuinAndRecreate(benchmark::State& state, const std::string& spec) {
     score += static_cast<double>(plan.score());
     benchmark::DoNotOptimize(plan);
   }
+  state.counters["score"] = score / static_cast<double>(state.iterations());
+}
+
+void BM_Recombination(benchmark::State& state, const std::string& spec) {
+  Setup setup(spec);
+  const MmasLsParams& params = setup.params;
+  const mmas_ls::Colony& colony = setup.colony;
+  const mmas_ls::LocalSearch& search = setup.search;
+  mmas_ls::RoutePool pool(static_cast<std::size_t>(state.range(0)));
+  mmas_ls::Plan best(setup.instance);
+  // Fill the pool as a run does: local optima of ants and of ruin-and-recreate steps from them.
+  for (std::uint64_t k = 0; pool.size() < static_cast<std::size_t>(state.range(0)) * 9 / 10 && k < 20000; ++k) {
+    Rng rng = Rng::derive(3, 0, k);
+    mmas_ls::Plan plan = colony.construct(rng);
+    search.run(plan);
+    for (int step = 0; step < 4; ++step) {
+      pool.add(plan);
+      if (is_better(plan.objective(), best.objective())) best = plan;
+      mmas_ls::ruin(plan, params.ruin_fraction, rng);
+      mmas_ls::recreate_randomly(plan, rng);
+      search.run(plan);
+    }
+  }
+  double score = 0.0;
+  for (auto _ : state) {
+    mmas_ls::RoutePool copy = pool;
+    const auto combined = copy.recombine(best, Deadline(), params.pool_nodes);
+    score += combined ? static_cast<double>(combined->score()) : 0.0;
+  }
+  state.counters["pool"] = static_cast<double>(pool.size());
+  state.counters["start_score"] = static_cast<double>(best.score());
   state.counters["score"] = score / static_cast<double>(state.iterations());
 }
 
@@ -97,6 +139,13 @@ void BM_DefaultRun(benchmark::State& state, const std::string& spec) {
     benchmark::RegisterBenchmark((std::string("BM_RuinAndRecreate/") + spec).c_str(), BM_RuinAndRecreate,
                                  std::string(spec))
         ->Unit(benchmark::kMicrosecond);
+  }
+  for (const char* spec : {"p4.3.j", "p4.4.n", "p7.2.q"}) {
+    benchmark::RegisterBenchmark((std::string("BM_Recombination/") + spec).c_str(), BM_Recombination,
+                                 std::string(spec))
+        ->Arg(1000)
+        ->Arg(3000)
+        ->Unit(benchmark::kMillisecond);
   }
   for (const char* spec : kInstances) {
     benchmark::RegisterBenchmark((std::string("BM_DefaultRun/") + spec).c_str(), BM_DefaultRun,

@@ -136,6 +136,13 @@ void add_solver_parameter_options(CLI::App& command, SolverParameterArgs& args) 
       ->capture_default_str();
   ls->add_option("--acceptance", options.mmas_ls.acceptance, "accepted score loss of a search chain")
       ->capture_default_str();
+  ls->add_option("--pool-interval", options.mmas_ls.pool_interval,
+                 "recombine the route pool after this many iterations without improvement (0: off)")
+      ->capture_default_str();
+  ls->add_option("--pool-capacity", options.mmas_ls.pool_capacity, "routes kept in the pool")
+      ->capture_default_str();
+  ls->add_option("--pool-nodes", options.mmas_ls.pool_nodes, "CBC node limit per recombination")
+      ->capture_default_str();
 
   auto* mip = command.add_option_group("mip");
   mip->add_flag("!--no-connectivity-cuts", options.mip.connectivity_cuts, "no connectivity cuts");
@@ -143,8 +150,12 @@ void add_solver_parameter_options(CLI::App& command, SolverParameterArgs& args) 
   mip->add_flag("!--no-distance-phase", options.mip.distance_phase, "skip minimising distance at the optimal score");
   mip->add_flag("!--no-warm-start", options.mip.warm_start, "no heuristic start");
   mip->add_flag("--cbc-cuts", options.mip.cbc_cuts, "also run CBC's own cut generators");
+  mip->add_option("--warm-start-solver", options.mip.warm_start_solver,
+                  "heuristic seeding CBC besides NN (mmas-ls, mmas, nn)")
+      ->check(CLI::IsMember({"mmas-ls", "mmas", "nn"}))
+      ->capture_default_str();
   mip->add_option("--warm-start-iterations", options.mip.warm_start_iterations,
-                  "MMAS iterations of the warm start (0: NN only)")
+                  "MMAS iterations of a mmas warm start (0: NN only)")
       ->capture_default_str();
   mip->add_flag("--mip-log", options.mip.log, "show CBC's log on stderr");
 

@@ -188,6 +188,14 @@ BenchmarkReport summarise_benchmark(const std::vector<BenchmarkRun>& runs) {
                                   (run.score > run.reachable_score ? "trivial bound " + std::to_string(run.reachable_score)
                                                                    : "proven optimum " + std::to_string(run.bks)));
     }
+    // The BKS is a known solution's score, so no valid bound or optimum lies below it.
+    if (run.bound && *run.bound < static_cast<double>(run.bks) - 1e-6) {
+      report.violations.push_back(run.instance + " run " + std::to_string(run.run) + ": bound " +
+                                  format_shortest(*run.bound) + " below the BKS " + std::to_string(run.bks));
+    } else if (run.optimal && run.score < run.bks) {
+      report.violations.push_back(run.instance + " run " + std::to_string(run.run) + ": proven optimum " +
+                                  std::to_string(run.score) + " below the BKS " + std::to_string(run.bks));
+    }
   }
   std::set<int> sets;
   for (const BenchmarkRun& run : runs) sets.insert(run.set);
@@ -209,6 +217,12 @@ BenchmarkReport summarise_benchmark(const std::vector<BenchmarkRun>& runs) {
       ++summary.instances;
       if (run->score >= run->bks) ++summary.reached_bks;
       if (run->score > run->bks && !run->bks_proven) ++summary.above_bks;
+    }
+    std::set<int> proven_instances;
+    for (const BenchmarkRun& run : runs) {
+      if (!member(run) || !run.optimal || !proven_instances.insert(run.order).second) continue;
+      ++summary.proven;
+      if (run.bks_proven && run.score == run.bks) ++summary.proven_equal_bks;
     }
     if (summary.runs > 0) {
       summary.mean_gap_percent = gap_sum / summary.runs;
@@ -233,15 +247,17 @@ BenchmarkReport summarise_benchmark(const std::vector<BenchmarkRun>& runs) {
 }
 
 std::string benchmark_markdown(const BenchmarkReport& report, const std::string& solver) {
-  MarkdownTable table({"set", "instances", "runs", "reach BKS", "above BKS", "mean gap %", "worst gap %",
-                       "mean time s", "max time s"},
+  MarkdownTable table({"set", "instances", "runs", "reach BKS", "above BKS", "proven optimal",
+                       "mean gap %", "worst gap %", "mean time s", "max time s"},
                       {Align::left, Align::right, Align::right, Align::right, Align::right, Align::right,
-                       Align::right, Align::right, Align::right});
+                       Align::right, Align::right, Align::right, Align::right});
   for (const SetSummary& s : report.sets) {
     table.add_row({s.label, std::to_string(s.instances), std::to_string(s.runs),
                    std::to_string(s.reached_bks) + " (" +
-                       format_fixed(s.instances > 0 ? 100.0 * s.reached_bks / s.instances : 0.0, 1) + "%)",
-                   std::to_string(s.above_bks), format_fixed(s.mean_gap_percent, 4),
+                       format_fixed(s.instances > 0 ? 100.0 * s.reached_bks / s.instances : 0.0, 2) + "%)",
+                   std::to_string(s.above_bks),
+                   std::to_string(s.proven) + " (" + std::to_string(s.proven_equal_bks) + " = proven BKS)",
+                   format_fixed(s.mean_gap_percent, 4),
                    format_fixed(s.worst_gap_percent, 2), format_fixed(s.mean_time_s, 3), format_fixed(s.max_time_s, 2)});
   }
   std::string text = "Chao benchmark, solver " + solver + "\n\n" + table.to_markdown();
@@ -252,7 +268,8 @@ std::string benchmark_markdown(const BenchmarkReport& report, const std::string&
   };
   list("Below the BKS", report.misses);
   list("Above an unproven BKS", report.improvements);
-  list("Violations (above a proven optimum or the trivial bound)", report.violations);
+  list("Violations (above a proven optimum or the trivial bound; a bound or proven optimum below the BKS)",
+       report.violations);
   return text;
 }
 

@@ -74,6 +74,8 @@ struct SetSummary {
   int runs = 0;
   int reached_bks = 0;   // instances whose best run reaches the BKS
   int above_bks = 0;     // instances whose best run beats a BKS not marked proven (new best)
+  int proven = 0;        // instances with a run proven optimal by the solver (exact solvers)
+  int proven_equal_bks = 0;  // of those, BKS marked proven and equal to our optimum
   double mean_gap_percent = 0.0;   // over all runs
   double worst_gap_percent = 0.0;
   double mean_time_s = 0.0;
@@ -84,7 +86,9 @@ struct BenchmarkReport {
   std::vector<SetSummary> sets;  // one per set present, then "all"
   std::vector<std::string> misses;      // instances whose best run is below the BKS, with gaps
   std::vector<std::string> improvements;  // best runs above an unproven BKS
-  std::vector<std::string> violations;  // above a proven BKS or above the trivial bound: bugs
+  // Bugs: a score above a proven BKS or above the trivial bound, or (exact solvers) a bound or a
+  // proven optimum below the BKS, which is the score of a known solution.
+  std::vector<std::string> violations;
 };
 
 // Gap of a score to the BKS in percent (0 when the BKS is 0); negative when above.

@@ -11,11 +11,16 @@ nlohmann::json MipParams::to_json() const {
           {"cbc_cuts", cbc_cuts},
           {"distance_phase", distance_phase},
           {"warm_start", warm_start},
+          {"warm_start_solver", warm_start_solver},
           {"warm_start_iterations", warm_start_iterations},
           {"log", log}};
 }
 
 void MipParams::validate() const {
+  if (warm_start_solver != "nn" && warm_start_solver != "mmas" && warm_start_solver != "mmas-ls") {
+    throw std::invalid_argument("mip warm_start_solver must be nn, mmas or mmas-ls, got '" +
+                                warm_start_solver + "'");
+  }
   if (warm_start_iterations < 0) {
     throw std::invalid_argument("mip warm_start_iterations must be >= 0, got " +
                                 std::to_string(warm_start_iterations));

@@ -1,5 +1,7 @@
 #pragma once
 // Parameters of the exact TOP MIP on CBC.
+#include <string>
+
 #include <nlohmann/json.hpp>
 
 namespace uavcover {
@@ -12,8 +14,12 @@ struct MipParams {
   // (docs/mip.md).
   bool cbc_cuts = false;
   bool distance_phase = true;  // second phase: minimise distance with the optimal score fixed
-  bool warm_start = true;      // start from the best of NN and MMAS
-  int warm_start_iterations = 100;  // MMAS iterations for the warm start (0: NN only)
+  bool warm_start = true;      // start from the best of NN and `warm_start_solver`
+  // The heuristic whose solution seeds CBC besides NN: "mmas-ls" (default: on subsampled ch150 it
+  // supplies the optimum far more often than MMAS, so the proof only has to close the bound),
+  // "mmas" (warm_start_iterations iterations) or "nn" (NN only).
+  std::string warm_start_solver = "mmas-ls";
+  int warm_start_iterations = 100;  // MMAS iterations when warm_start_solver is "mmas" (0: NN only)
   bool log = false;            // CBC's own log on stderr
 
   nlohmann::json to_json() const;

@@ -101,12 +101,20 @@ OsiClpSolverInterface build_lp(const TopFormulation& f) {
     if (f.flow_lower(static_cast<int>(a)) > upper) column_upper[static_cast<std::size_t>(f.x_column(static_cast<int>(a)))] = 0.0;
   }
 
-  CoinPackedMatrix matrix(false, 0, 0);
-  matrix.setDimensions(0, columns);
+  // Rows are gathered as triplets and the matrix is built once: appending rows one by one
+  // reallocates the whole matrix each time (quadratic; minutes on full ch150).
+  std::vector<int> entry_row;
+  std::vector<int> entry_column;
+  std::vector<double> entry_value;
   std::vector<double> row_lower;
   std::vector<double> row_upper;
   const auto add_row = [&](const CoinPackedVector& row, double lower, double upper) {
-    matrix.appendRow(row);
+    const int index = static_cast<int>(row_lower.size());
+    for (int k = 0; k < row.getNumElements(); ++k) {
+      entry_row.push_back(index);
+      entry_column.push_back(row.getIndices()[k]);
+      entry_value.push_back(row.getElements()[k]);
+    }
     row_lower.push_back(lower);
     row_upper.push_back(upper);
   };
@@ -155,6 +163,9 @@ OsiClpSolverInterface build_lp(const TopFormulation& f) {
     add_row(upper, -infinity, 0.0);
   }
 
+  CoinPackedMatrix matrix(false, entry_row.data(), entry_column.data(), entry_value.data(),
+                          static_cast<CoinBigIndex>(entry_value.size()));
+  matrix.setDimensions(static_cast<int>(row_lower.size()), columns);
   OsiClpSolverInterface lp;
   lp.loadProblem(matrix, column_lower.data(), column_upper.data(), objective.data(), row_lower.data(),
                  row_upper.data());
@@ -199,6 +210,15 @@ struct PhaseSetup {
   double cutoff_increment = 0.0;  // 0: CBC's choice (it finds the score's granularity itself)
   DeadlineHandler::Report report;
 };
+
+// Clp's simplex does not see CBC's time limit or our event handler, and on full ch150 the first LP
+// alone takes tens of seconds: a cold LP solve is given the wall time left (and no more limit
+// afterwards, so that CBC never mistakes a node LP cut short for an infeasible one).
+void limit_lp_time(OsiClpSolverInterface* clp, const Deadline& deadline) {
+  const double remaining = deadline.remaining_s();
+  clp->getModelPtr()->setMaximumWallSeconds(std::isfinite(remaining) ? std::max(0.0, remaining) : -1.0);
+}
+void clear_lp_time_limit(OsiClpSolverInterface* clp) { clp->getModelPtr()->setMaximumWallSeconds(-1.0); }
 
 PhaseOutcome run_phase(const OsiClpSolverInterface& lp, const PhaseSetup& setup) {
   PhaseOutcome outcome;
@@ -246,9 +266,16 @@ PhaseOutcome run_phase(const OsiClpSolverInterface& lp, const PhaseSetup& setup)
     model.setBestSolution(setup.start->data(), static_cast<int>(setup.start->size()),
                           setup.start_objective, true);
   }
+  // CBC's bound means something only once it has solved the root LP: a root LP cut short by the
+  // deadline leaves no bound at all (CBC would report its incumbent as the best possible).
+  bool root_solved = false;
   if (!setup.deadline->expired()) {
+    auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver());
+    if (clp != nullptr) limit_lp_time(clp, *setup.deadline);
     model.initialSolve();
-    model.branchAndBound();
+    if (clp != nullptr) clear_lp_time_limit(clp);
+    root_solved = model.solver()->isProvenOptimal() && !setup.deadline->expired();
+    if (root_solved || model.solver()->isProvenPrimalInfeasible()) model.branchAndBound();
   }
 
   outcome.stopped = setup.deadline->expired() || model.isSecondsLimitReached() || model.status() != 0;
@@ -257,7 +284,11 @@ PhaseOutcome run_phase(const OsiClpSolverInterface& lp, const PhaseSetup& setup)
     outcome.best.assign(model.bestSolution(), model.bestSolution() + lp.getNumCols());
     outcome.objective = model.getObjValue();
   }
-  outcome.bound = outcome.proven ? outcome.objective : model.getBestPossibleObjValue();
+  if (outcome.proven) {
+    outcome.bound = outcome.objective;
+  } else if (root_solved) {
+    outcome.bound = model.getBestPossibleObjValue();
+  }  // else: no bound (-infinity)
   outcome.nodes = model.getNodeCount();
   const double after_cuts = model.rootObjectiveAfterCuts();
   if (std::abs(after_cuts) < 1e50) outcome.root_after_cuts = after_cuts;
@@ -280,7 +311,9 @@ PhaseOutcome solve_phase(OsiClpSolverInterface lp, const PhaseSetup& setup) {
   {
     OsiClpSolverInterface relaxation(lp);
     relaxation.messageHandler()->setLogLevel(0);
+    limit_lp_time(&relaxation, *setup.deadline);
     relaxation.initialSolve();
+    clear_lp_time_limit(&relaxation);
     if (relaxation.isProvenOptimal()) root_lp = relaxation.getObjValue();
   }
   for (int round = 0;; ++round) {
@@ -382,7 +415,7 @@ class MipSolver final : public Solver {
   SolveResult solve(const Instance& instance, SolveContext& context) override;
 
  private:
-  // The best of NN and (when registered) a short MMAS run, as a feasible solution.
+  // The best of NN and (when registered) the warm-start heuristic's run, as a feasible solution.
   Solution warm_start(const Instance& instance, SolveContext& context, nlohmann::json& details) const;
 
   MipParams params_;
@@ -392,9 +425,11 @@ Solution MipSolver::warm_start(const Instance& instance, SolveContext& context,
                                nlohmann::json& details) const {
   Solution best = nearest_neighbour_routes(instance);
   std::string source = "nn";
+  const std::string& heuristic = params_.warm_start_solver;
   const std::vector<std::string> names = solver_names();
-  const bool have_mmas = std::find(names.begin(), names.end(), "mmas") != names.end();
-  if (params_.warm_start_iterations > 0 && have_mmas && !context.deadline.expired()) {
+  const bool registered = std::find(names.begin(), names.end(), heuristic) != names.end();
+  const bool wanted = heuristic == "mmas-ls" || (heuristic == "mmas" && params_.warm_start_iterations > 0);
+  if (wanted && registered && !context.deadline.expired()) {
     SolverOptions options;
     options.mmas.iterations = params_.warm_start_iterations;
     // A quarter of the time left at most: the MIP needs the rest.
@@ -406,10 +441,10 @@ Solution MipSolver::warm_start(const Instance& instance, SolveContext& context,
     sub.deadline = Deadline(std::isfinite(remaining) ? std::max(1e-3, remaining / 4) : 0.0,
                             context.deadline.stop_flag());
     sub.threads = context.threads;
-    const SolveResult mmas = make_solver("mmas", options)->solve(instance, sub);
-    if (is_better(objective(instance, mmas.solution), objective(instance, best))) {
-      best = mmas.solution;
-      source = "mmas";
+    const SolveResult found = make_solver(heuristic, options)->solve(instance, sub);
+    if (is_better(objective(instance, found.solution), objective(instance, best))) {
+      best = found.solution;
+      source = heuristic;
     }
   }
   const Objective value = objective(instance, best);

@@ -20,7 +20,10 @@ nlohmann::json MmasLsParams::to_json() const {
           {"candidates", candidates},
           {"neighbours", neighbours},
           {"ruin_fraction", ruin_fraction},
-          {"acceptance", acceptance}};
+          {"acceptance", acceptance},
+          {"pool_interval", pool_interval},
+          {"pool_capacity", pool_capacity},
+          {"pool_nodes", pool_nodes}};
 }
 
 namespace {
@@ -51,6 +54,9 @@ void MmasLsParams::validate() const {
           "ruin_fraction must be in (0, 1], got " + std::to_string(ruin_fraction));
   require(finite(acceptance) && acceptance >= 0.0 && acceptance < 1.0,
           "acceptance must be in [0, 1), got " + std::to_string(acceptance));
+  require(pool_interval >= 0, "pool_interval must be >= 0 (0 = off), got " + std::to_string(pool_interval));
+  require(pool_capacity >= 2, "pool_capacity must be >= 2, got " + std::to_string(pool_capacity));
+  require(pool_nodes >= 1, "pool_nodes must be >= 1, got " + std::to_string(pool_nodes));
 }
 
 }  // namespace uavcover

@@ -20,6 +20,11 @@ struct MmasLsParams {
   int neighbours = 12;          // nearest targets the inter-route moves try
   double ruin_fraction = 0.3;   // at most this share of the served targets is removed per ruin
   double acceptance = 0.03;     // a chain accepts solutions down to (1 - acceptance) x best score
+  // Route-pool recombination (a max-coverage MIP over the routes of past local optima) after every
+  // `pool_interval` iterations without improvement; 0 = off.
+  int pool_interval = 50;
+  int pool_capacity = 3000;     // routes kept in the pool (the oldest half is dropped beyond)
+  int pool_nodes = 200;         // CBC node limit per recombination
 
   nlohmann::json to_json() const;
   // Throws std::invalid_argument with a message naming the parameter.

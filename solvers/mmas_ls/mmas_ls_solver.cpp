@@ -1,12 +1,14 @@
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 
 #include <algorithm>
+#include <optional>
 #include <thread>
 #include <vector>
 
 #include "solvers/mmas_ls/colony.h"
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/plan.h"
+#include "solvers/mmas_ls/route_pool.h"
 #include "solvers/nn/nn_solver.h"
 
 namespace uavcover {
@@ -87,6 +89,11 @@ class MmasLsSolver final : public Solver {
     std::vector<Plan> chains(static_cast<std::size_t>(params_.perturbations), best);
     std::vector<Plan> chain_best = chains;
     std::vector<long long> chain_stall(chains.size(), 0);
+    mmas_ls::RoutePool pool(static_cast<std::size_t>(params_.pool_capacity));
+    pool.add(best);
+    int recombinations = 0;
+    int recombination_gains = 0;
+    double recombination_time = 0.0;
 
     while (best.score() < bound) {
       if (params_.iterations > 0 && iteration >= params_.iterations) break;
@@ -143,6 +150,9 @@ class MmasLsSolver final : public Solver {
         if (is_better(found[k].objective(), found[iteration_best].objective())) iteration_best = k;
       }
       const Plan& winner = found[iteration_best];
+      if (params_.pool_interval > 0) {
+        for (const Plan& plan : found) pool.add(plan);
+      }
       ++since_improvement;
       ++since_restart_improvement;
       if (is_better(winner.objective(), best.objective())) {
@@ -155,6 +165,29 @@ class MmasLsSolver final : public Solver {
       if (is_better(winner.objective(), restart_best.objective())) {
         restart_best = winner;
         since_restart_improvement = 0;
+      }
+      // Recombine the pool's routes when the search has stalled for a while and met new routes.
+      if (params_.pool_interval > 0 && since_improvement > 0 && since_improvement % params_.pool_interval == 0 &&
+          pool.added_since_recombination() > 0) {
+        ++recombinations;
+        const double recombination_start = context.deadline.elapsed_s();
+        std::optional<Plan> combined = pool.recombine(best, context.deadline, params_.pool_nodes);
+        recombination_time += context.deadline.elapsed_s() - recombination_start;
+        if (combined) {
+          local_search.run(*combined);
+          pool.add(*combined);
+          if (is_better(combined->objective(), best.objective())) {
+            best = *combined;
+            since_improvement = 0;
+            best_iteration = iteration;
+            ++recombination_gains;
+            if (!chains.empty()) {
+              chains[0] = best;
+              chain_best[0] = best;
+              chain_stall[0] = 0;
+            }
+          }
+        }
       }
 
       ++since_restart;
@@ -190,6 +223,10 @@ class MmasLsSolver final : public Solver {
                             {"best_iteration", best_iteration},
                             {"stall_limit", stall_limit},
                             {"restart_limit", restart_limit},
+                            {"recombinations", recombinations},
+                            {"recombination_gains", recombination_gains},
+                            {"pool_routes", pool.size()},
+                            {"recombination_time_s", recombination_time},
                             {"reachable_targets", reachable.size()},
                             {"score_bound", bound}};
     return result;

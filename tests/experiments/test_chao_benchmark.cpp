@@ -59,23 +59,23 @@ TEST(ChaoBenchmark, CsvRoundTripKeepsEveryField) {
   EXPECT_EQ(benchmark_csv(back), benchmark_csv(runs));
 }
 
+// A run of instance `name` in set 1 with BKS 10 (proven or not) and a trivial bound of 20.
+BenchmarkRun run_of(const std::string& name, int order, Score score, bool bks_proven = true) {
+  BenchmarkRun run;
+  run.order = order;
+  run.instance = name;
+  run.set = 1;
+  run.score = score;
+  run.bks = 10;
+  run.bks_proven = bks_proven;
+  run.reachable_score = 20;
+  return run;
+}
+
 TEST(ChaoBenchmark, SummaryFlagsResultsAboveAProvenOptimum) {
-  BenchmarkRun fine;
-  fine.instance = "a";
-  fine.set = 1;
-  fine.score = 10;
-  fine.bks = 10;
-  fine.bks_proven = true;
-  fine.reachable_score = 20;
-  BenchmarkRun impossible = fine;
-  impossible.order = 1;
-  impossible.instance = "b";
-  impossible.score = 11;
-  BenchmarkRun improved = fine;
-  improved.order = 2;
-  improved.instance = "c";
-  improved.score = 12;
-  improved.bks_proven = false;
+  const BenchmarkRun fine = run_of("a", 0, 10);
+  const BenchmarkRun impossible = run_of("b", 1, 11);
+  const BenchmarkRun improved = run_of("c", 2, 12, false);
   const BenchmarkReport report = summarise_benchmark({fine, impossible, improved});
   ASSERT_EQ(report.violations.size(), 1U);
   EXPECT_NE(report.violations[0].find("b run 1"), std::string::npos);
@@ -84,6 +84,27 @@ TEST(ChaoBenchmark, SummaryFlagsResultsAboveAProvenOptimum) {
   EXPECT_EQ(report.sets.back().reached_bks, 3);
   EXPECT_DOUBLE_EQ(gap_percent(9, 10), 10.0);
   EXPECT_DOUBLE_EQ(gap_percent(0, 0), 0.0);
+}
+
+TEST(ChaoBenchmark, SummaryFlagsBoundsAndOptimaBelowTheBks) {
+  BenchmarkRun exact = run_of("a", 0, 10);
+  exact.bound = 10.0;
+  exact.optimal = true;
+  BenchmarkRun low_bound = run_of("b", 1, 8);
+  low_bound.bound = 9.0;
+  BenchmarkRun low_optimum = run_of("c", 2, 9);
+  low_optimum.optimal = true;
+  BenchmarkRun open = run_of("d", 3, 9);
+  open.bound = 11.0;
+  const BenchmarkReport report = summarise_benchmark({exact, low_bound, low_optimum, open});
+  ASSERT_EQ(report.violations.size(), 2U);
+  EXPECT_NE(report.violations[0].find("b run 1: bound 9 below the BKS 10"), std::string::npos);
+  EXPECT_NE(report.violations[1].find("c run 1: proven optimum 9 below the BKS 10"), std::string::npos);
+  EXPECT_EQ(report.sets.back().proven, 2);
+  EXPECT_EQ(report.sets.back().proven_equal_bks, 1);
+  EXPECT_NE(benchmark_markdown(report, "mip").find("2 (1 = proven BKS)"), std::string::npos);
+  // Shares are printed with two decimals, so 383 of 387 never reads as 99.0%.
+  EXPECT_NE(benchmark_markdown(report, "mip").find("1 (25.00%)"), std::string::npos);
 }
 
 TEST(ChaoBenchmark, ParsesSetsAndShards) {

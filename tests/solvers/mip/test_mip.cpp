@@ -218,6 +218,29 @@ TEST(Mip, RejectsBadParameters) {
   MipParams params;
   params.warm_start_iterations = -1;
   EXPECT_THROW(make_mip_solver(params), std::invalid_argument);
+  MipParams unknown_heuristic;
+  unknown_heuristic.warm_start_solver = "vroom";
+  EXPECT_THROW(make_mip_solver(unknown_heuristic), std::invalid_argument);
+}
+
+TEST(Mip, EveryWarmStartGivesTheSameOptimum) {
+  Rng rng(21);
+  Spec spec = random_spec(rng, 9);
+  spec.uavs = 2;
+  const Instance instance = make_instance(spec);
+  Score optimum = -1;
+  for (const char* heuristic : {"nn", "mmas", "mmas-ls"}) {
+    MipParams params;
+    params.warm_start_solver = heuristic;
+    const SolveResult result = run(make_mip_solver(params), instance);
+    ASSERT_TRUE(result.stats.optimal) << heuristic;
+    const std::string source = result.stats.details["warm_start"]["source"].get<std::string>();
+    // The heuristic's solution is used only when it beats NN's.
+    EXPECT_TRUE(source == "nn" || source == heuristic) << heuristic << " gave source " << source;
+    const Score score = objective(instance, result.solution).score;
+    if (optimum < 0) optimum = score;
+    EXPECT_EQ(score, optimum) << heuristic;
+  }
 }
 
 }  // namespace

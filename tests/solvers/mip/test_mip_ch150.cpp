@@ -1,8 +1,9 @@
 // "Never above optimal": on subsampled ch150 instances the MIP proves the optimal score, and
-// neither NN nor MMAS ever reports more (their solutions are validated, so a score above the
+// neither NN, MMAS nor mmas-ls ever reports more (their solutions are validated, so a score above the
 // optimum would mean a bug in the MIP or in the validator); MMAS with a modest budget reaches the
 // optimum on at least 90% of them.
 #include <algorithm>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -66,8 +67,11 @@ TEST(MipCh150, HeuristicsNeverExceedTheProvenOptimum) {
   const auto mip = make_solver("mip", options);
   const auto nn = make_solver("nn", options);
   const auto mmas = make_solver("mmas", options);
+  const bool have_mmas_ls = std::find(names.begin(), names.end(), "mmas-ls") != names.end();
+  const auto mmas_ls = have_mmas_ls ? make_solver("mmas-ls", options) : nullptr;
 
   int reached = 0;
+  int mmas_ls_reached = 0;
   int total = 0;
   for (const Case& c : cases()) {
     LoadOptions load;
@@ -89,9 +93,38 @@ TEST(MipCh150, HeuristicsNeverExceedTheProvenOptimum) {
     EXPECT_LE(nn_score, optimum);
     EXPECT_LE(mmas_score, optimum);
     reached += mmas_score == optimum ? 1 : 0;
+    if (mmas_ls) {
+      const Score ls_score = validated_score(instance, run(*mmas_ls, instance, c.seed).solution, "mmas-ls");
+      EXPECT_LE(ls_score, optimum);
+      mmas_ls_reached += ls_score == optimum ? 1 : 0;
+    }
     ++total;
   }
   EXPECT_GE(reached * 10, total * 9) << "MMAS reached the optimum on " << reached << " of " << total;
+  EXPECT_TRUE(have_mmas_ls) << "mmas-ls is not registered";
+  // Not an assertion of quality (the benchmark measures that), only reported.
+  std::printf("mmas-ls reached the optimum on %d of %d\n", mmas_ls_reached, total);
+}
+
+// On full ch150 the first LP alone takes seconds: when the deadline cuts it short there is no bound,
+// so the MIP must not claim optimality (CBC reports its incumbent as the "best possible" then).
+TEST(MipCh150, RootLpCutShortByTheDeadlineClaimsNoBound) {
+  LoadOptions load;
+  load.uavs = 3;
+  load.range = "CD";
+  const Instance instance = load_instance("ch150", load);
+  MipParams params;
+  params.distance_phase = false;
+  const auto solver = make_mip_solver(params);
+  SolveContext context;
+  Rng rng(context.seed);
+  context.rng = &rng;
+  context.deadline = Deadline(0.6);
+  const SolveResult result = solver->solve(instance, context);
+  const Score score = validated_score(instance, result.solution, "mip");
+  EXPECT_FALSE(result.stats.optimal);
+  ASSERT_TRUE(result.stats.bound.has_value());
+  EXPECT_GT(*result.stats.bound, static_cast<double>(score));
 }
 
 }  // namespace
