@@ -138,6 +138,10 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   if (have_start) model.setBestSolution(start.data(), columns, start_cost, true);
   model.setNumberThreads(0);
   model.setMaximumNodes(max_nodes);
+  // No strong branching: its trial LPs are what made a recombination with m = 7 on ch150 cost
+  // 10 s even at 20 nodes; pseudo-costs from the start keep a node at one LP.
+  model.setNumberStrong(0);
+  model.setNumberBeforeTrust(0);
   model.setUseElapsedTime(true);
   const double remaining = deadline.remaining_s();
   if (std::isfinite(remaining)) model.setMaximumSeconds(std::max(0.0, remaining));
