@@ -44,6 +44,13 @@ struct Setup {
   mmas_ls::LocalSearch search;
 };
 
+// One iterated-local-search step, as a chain takes it in a run.
+void ruin_recreate_and_search(const Setup& setup, mmas_ls::Plan& plan, Rng& rng) {
+  mmas_ls::ruin(plan, setup.params.ruin_fraction, rng);
+  mmas_ls::recreate_randomly(plan, rng);
+  setup.search.run(plan);
+}
+
 void BM_LocalSearchFromAnt(benchmark::State& state, const std::string& spec) {
   Setup setup(spec);
   const mmas_ls::Colony& colony = setup.colony;
@@ -62,7 +69,6 @@ void BM_LocalSearchFromAnt(benchmark::State& state, const std::string& spec) {
 
 void BM_RuinAndRecreate(benchmark::State& state, const std::string& spec) {
   Setup setup(spec);
-  const MmasLsParams& params = setup.params;
   const mmas_ls::Colony& colony = setup.colony;
   const mmas_ls::LocalSearch& search = setup.search;
   Rng start_rng(7);
@@ -73,9 +79,7 @@ void BM_RuinAndRecreate(benchmark::State& state, const std::string& spec) {
   for (auto _ : state) {
     Rng rng = Rng::derive(2, 0, index++);
     mmas_ls::Plan plan = start;
-    mmas_ls::ruin(plan, params.ruin_fraction, rng);
-    mmas_ls::recreate_randomly(plan, rng);
-    search.run(plan);
+    ruin_recreate_and_search(setup, plan, rng);
     score += static_cast<double>(plan.score());
     benchmark::DoNotOptimize(plan);
   }
@@ -97,9 +101,7 @@ void BM_Recombination(benchmark::State& state, const std::string& spec) {
     for (int step = 0; step < 4; ++step) {
       pool.add(plan);
       if (is_better(plan.objective(), best.objective())) best = plan;
-      mmas_ls::ruin(plan, params.ruin_fraction, rng);
-      mmas_ls::recreate_randomly(plan, rng);
-      search.run(plan);
+      ruin_recreate_and_search(setup, plan, rng);
     }
   }
   double score = 0.0;

@@ -12,13 +12,20 @@
 
 namespace uavcover::mmas_ls {
 
+namespace {
+// A route's set of targets: the pool's key.
+std::vector<NodeIndex> target_set(std::vector<NodeIndex> targets) {
+  std::sort(targets.begin(), targets.end());
+  return targets;
+}
+}  // namespace
+
 RoutePool::RoutePool(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 2)) {}
 
 void RoutePool::add(const Plan& plan) {
   for (int r = 0; r < plan.num_routes(); ++r) {
     if (plan.route_size(r) == 0) continue;
-    std::vector<NodeIndex> key = plan.route(r);
-    std::sort(key.begin(), key.end());
+    std::vector<NodeIndex> key = target_set(plan.route(r));
     const auto found = index_of_.find(key);
     if (found != index_of_.end()) {
       PooledRoute& known = routes_[found->second];
@@ -50,11 +57,7 @@ void RoutePool::forget_oldest_half() {
   for (std::size_t k : order) kept.push_back(std::move(routes_[k]));
   routes_ = std::move(kept);
   index_of_.clear();
-  for (std::size_t k = 0; k < routes_.size(); ++k) {
-    std::vector<NodeIndex> key = routes_[k].targets;
-    std::sort(key.begin(), key.end());
-    index_of_.emplace(std::move(key), k);
-  }
+  for (std::size_t k = 0; k < routes_.size(); ++k) index_of_.emplace(target_set(routes_[k].targets), k);
 }
 
 std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& deadline, int max_nodes) {
@@ -116,8 +119,7 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   bool have_start = true;
   for (int r = 0; r < incumbent.num_routes() && have_start; ++r) {
     if (incumbent.route_size(r) == 0) continue;
-    std::vector<NodeIndex> key = incumbent.route(r);
-    std::sort(key.begin(), key.end());
+    const std::vector<NodeIndex> key = target_set(incumbent.route(r));
     const auto found = index_of_.find(key);
     if (found == index_of_.end()) {
       have_start = false;

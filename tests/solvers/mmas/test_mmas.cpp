@@ -191,12 +191,10 @@ TEST(MmasSolver, IsRegisteredAndReportsItsParameters) {
 TEST(MmasSolver, SolutionsAreValidAndNeverWorseThanNn) {
   int improved = 0;
   for (Seed seed = 1; seed <= 6; ++seed) {
-    RandomInstanceSpec spec;
-    spec.targets = 25 + 5 * static_cast<int>(seed);
-    spec.uavs = 1 + static_cast<int>(seed % 3);
-    spec.range_factor = 0.8 + 0.2 * static_cast<double>(seed % 3);
-    spec.seed = seed;
-    const Instance instance = random_instance(spec);
+    const Instance instance = random_instance({.targets = 25 + 5 * static_cast<int>(seed),
+                                               .uavs = 1 + static_cast<int>(seed % 3),
+                                               .range_factor = 0.8 + 0.2 * static_cast<double>(seed % 3),
+                                               .seed = seed});
     const SolveResult result = run(instance, small_params(15, 25), seed);
     expect_valid(instance, result.solution);
     expect_not_worse_than_nn(instance, result.solution);
@@ -211,14 +209,8 @@ TEST(MmasSolver, SolutionsAreValidAndNeverWorseThanNn) {
 
 TEST(MmasSolver, GeneralTopWithOpenToursAndScores) {
   for (Seed seed = 11; seed <= 13; ++seed) {
-    RandomInstanceSpec spec;
-    spec.targets = 40;
-    spec.uavs = 3;
-    spec.range_factor = 0.7;
-    spec.seed = seed;
-    spec.unit_scores = false;
-    spec.closed = false;
-    const Instance instance = random_instance(spec);
+    const Instance instance = random_instance(
+        {.targets = 40, .uavs = 3, .range_factor = 0.7, .seed = seed, .unit_scores = false, .closed = false});
     ASSERT_FALSE(instance.closed_tours());
     ASSERT_FALSE(instance.unit_scores());
     for (const MmasHeuristic heuristic :
@@ -250,12 +242,7 @@ TEST(MmasSolver, ZeroScoreTargetsAreNeverVisited) {
 }
 
 TEST(MmasSolver, EveryOptionCombinationGivesValidSolutions) {
-  RandomInstanceSpec spec;
-  spec.targets = 35;
-  spec.uavs = 2;
-  spec.range_factor = 0.9;
-  spec.seed = 21;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 35, .uavs = 2, .range_factor = 0.9, .seed = 21});
   for (const auto update : {MmasPheromoneUpdate::iteration_best, MmasPheromoneUpdate::every_ant}) {
     for (const auto schedule : {MmasTauMinSchedule::total, MmasTauMinSchedule::current}) {
       for (const auto rule : {MmasTauMaxRule::initial, MmasTauMaxRule::best}) {
@@ -283,10 +270,7 @@ TEST(MmasSolver, EveryOptionCombinationGivesValidSolutions) {
 }
 
 TEST(MmasSolver, ExtremeExponentsStayValid) {
-  RandomInstanceSpec spec;
-  spec.targets = 30;
-  spec.seed = 5;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 30, .seed = 5});
   for (const double beta : {0.0, 60.0, 400.0}) {  // 400 drives every weight to 0 or infinity
     MmasParams params = small_params(5, 5);
     params.beta = beta;
@@ -297,12 +281,7 @@ TEST(MmasSolver, ExtremeExponentsStayValid) {
 }
 
 TEST(MmasSolver, SameSeedSameRoutesForEveryThreadCount) {
-  RandomInstanceSpec spec;
-  spec.targets = 60;
-  spec.uavs = 3;
-  spec.range_factor = 0.8;
-  spec.seed = 7;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 60, .uavs = 3, .range_factor = 0.8, .seed = 7});
   const MmasParams params = small_params(13, 15);
   std::vector<TraceRow> trace_one;
   const SolveResult one = run(instance, params, 99, 1, &trace_one);
@@ -321,12 +300,7 @@ TEST(MmasSolver, SameSeedSameRoutesForEveryThreadCount) {
 }
 
 TEST(MmasSolver, EveryAntUpdateIsDeterministicToo) {
-  RandomInstanceSpec spec;
-  spec.targets = 40;
-  spec.uavs = 2;
-  spec.range_factor = 0.8;
-  spec.seed = 17;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 40, .uavs = 2, .range_factor = 0.8, .seed = 17});
   MmasParams params = small_params(6, 6);
   params.pheromone_update = MmasPheromoneUpdate::every_ant;
   const SolveResult one = run(instance, params, 5, 1);
@@ -336,12 +310,7 @@ TEST(MmasSolver, EveryAntUpdateIsDeterministicToo) {
 }
 
 TEST(MmasSolver, ScoreAwareHeuristicIsThePapersForUnitScores) {
-  RandomInstanceSpec spec;
-  spec.targets = 40;
-  spec.uavs = 2;
-  spec.range_factor = 0.8;
-  spec.seed = 18;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 40, .uavs = 2, .range_factor = 0.8, .seed = 18});
   MmasParams paper = small_params(8, 10);
   paper.heuristic = MmasHeuristic::distance;
   MmasParams score_aware = paper;
@@ -351,12 +320,7 @@ TEST(MmasSolver, ScoreAwareHeuristicIsThePapersForUnitScores) {
 }
 
 TEST(MmasSolver, DifferentSeedsUsuallyDiffer) {
-  RandomInstanceSpec spec;
-  spec.targets = 50;
-  spec.uavs = 2;
-  spec.range_factor = 0.8;
-  spec.seed = 8;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 50, .uavs = 2, .range_factor = 0.8, .seed = 8});
   std::set<std::vector<std::vector<NodeIndex>>> distinct;
   for (Seed seed = 1; seed <= 5; ++seed)
     distinct.insert(routes_of(run(instance, small_params(4, 3), seed).solution));
@@ -364,10 +328,7 @@ TEST(MmasSolver, DifferentSeedsUsuallyDiffer) {
 }
 
 TEST(MmasSolver, ExpiredDeadlineReturnsTheNnStart) {
-  RandomInstanceSpec spec;
-  spec.targets = 40;
-  spec.seed = 9;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 40, .seed = 9});
   const std::atomic<bool> stop{true};
   auto solver = make_mmas_solver(small_params());
   Rng rng(1);
@@ -382,10 +343,7 @@ TEST(MmasSolver, ExpiredDeadlineReturnsTheNnStart) {
 }
 
 TEST(MmasSolver, StopsAtTheIterationWhereTheDeadlineExpires) {
-  RandomInstanceSpec spec;
-  spec.targets = 40;
-  spec.seed = 10;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 40, .seed = 10});
   std::atomic<bool> stop{false};
   std::vector<long long> reported;
   auto solver = make_mmas_solver(small_params(5, 50));
@@ -406,12 +364,7 @@ TEST(MmasSolver, StopsAtTheIterationWhereTheDeadlineExpires) {
 }
 
 TEST(MmasSolver, TraceFollowsTheRun) {
-  RandomInstanceSpec spec;
-  spec.targets = 45;
-  spec.uavs = 2;
-  spec.range_factor = 0.8;
-  spec.seed = 12;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 45, .uavs = 2, .range_factor = 0.8, .seed = 12});
   std::vector<TraceRow> trace;
   const SolveResult result = run(instance, small_params(8, 30), 4, 1, &trace);
   ASSERT_EQ(trace.size(), 30U);
@@ -436,12 +389,7 @@ TEST(MmasSolver, TraceFollowsTheRun) {
 
 TEST(MmasSolver, FullCoverageKeepsTrailsFinite) {
   // A range so large that NN already covers everything: c = 0 in Eq. 5.
-  RandomInstanceSpec spec;
-  spec.targets = 30;
-  spec.uavs = 2;
-  spec.range_factor = 1000.0;
-  spec.seed = 13;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 30, .uavs = 2, .range_factor = 1000.0, .seed = 13});
   ASSERT_EQ(objective(instance, nearest_neighbour_routes(instance)).score, 30);
   for (const auto rule : {MmasTauMaxRule::initial, MmasTauMaxRule::best}) {
     MmasParams params = small_params(8, 15);
@@ -499,14 +447,8 @@ TEST(MmasSolver, DegenerateInstances) {
 // ----- the colony -------------------------------------------------------------------------------
 
 TEST(MmasColony, AntsBuildFeasibleSolutionsWithTheirClaimedFigures) {
-  RandomInstanceSpec spec;
-  spec.targets = 40;
-  spec.uavs = 3;
-  spec.range_factor = 0.7;
-  spec.seed = 14;
-  spec.unit_scores = false;
-  spec.closed = false;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance(
+      {.targets = 40, .uavs = 3, .range_factor = 0.7, .seed = 14, .unit_scores = false, .closed = false});
   const MmasColony colony(instance, MmasParams{});
   AntScratch scratch = colony.make_scratch();
   AntSolution ant;
@@ -523,10 +465,7 @@ TEST(MmasColony, AntsBuildFeasibleSolutionsWithTheirClaimedFigures) {
 }
 
 TEST(MmasColony, TrailsStayWithinTheirLimits) {
-  RandomInstanceSpec spec;
-  spec.targets = 20;
-  spec.seed = 15;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 20, .seed = 15});
   for (const auto trails : {MmasTrails::symmetric, MmasTrails::directed}) {
     MmasParams params;
     params.trails = trails;
@@ -563,10 +502,7 @@ TEST(MmasColony, TrailsStayWithinTheirLimits) {
 }
 
 TEST(MmasColony, CostIsEquationFiveWithAFloor) {
-  RandomInstanceSpec spec;
-  spec.targets = 20;
-  spec.seed = 16;
-  const Instance instance = random_instance(spec);
+  const Instance instance = random_instance({.targets = 20, .seed = 16});
   const MmasColony colony(instance, MmasParams{});
   EXPECT_DOUBLE_EQ(colony.cost(0), 1.0);
   EXPECT_DOUBLE_EQ(colony.cost(5), 0.75);
