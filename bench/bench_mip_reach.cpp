@@ -5,7 +5,9 @@
 //   bench_mip_reach --full          m in {2,3}, FR in {CD/2, CD}, seeds 1..5, K = 10, 15, 20, ...
 //                                   until the score phase is not proven within the limit (60 s)
 //   bench_mip_reach --ablation      cut families on/off on a fixed set of instances
-//   options: --limit S, --step K, --kmax K, --seeds N, --m M, --range R (one fleet / range only)
+//   options: --limit S, --step K, --kmax K, --seeds N, --m M, --range R (one fleet / range only),
+//            --score-only (no distance phase: a run ends as soon as the score is proven),
+//            --until-distance-fails (stop a series at the first K whose distance phase is not proven)
 // Output: one CSV line per run on stdout, a summary at the end. Run it alone: it takes the CPU.
 #include <cstdio>
 #include <cstdlib>
@@ -82,7 +84,8 @@ void print_run(const char* variant, int k, int m, const std::string& range, Seed
   std::fflush(stdout);
 }
 
-int reach(bool full, double limit_s, int step, int k_max, int seeds, int only_m, const std::string& only_range) {
+int reach(bool full, double limit_s, int step, int k_max, int seeds, int only_m, const std::string& only_range,
+          bool score_only, bool until_distance_fails) {
   std::vector<int> fleet = full ? std::vector<int>{2, 3} : std::vector<int>{2};
   std::vector<std::string> ranges = full ? std::vector<std::string>{"CD/2", "CD"} : std::vector<std::string>{"CD/2"};
   if (only_m > 0) fleet = {only_m};
@@ -95,11 +98,14 @@ int reach(bool full, double limit_s, int step, int k_max, int seeds, int only_m,
         int score_reach = 0;
         int distance_reach = 0;
         for (int k = 10; k <= k_max; k += step) {
-          const Run run = solve(ch150(k, m, range, seed), MipParams{}, limit_s);
+          MipParams params;
+          params.distance_phase = !score_only;
+          const Run run = solve(ch150(k, m, range, seed), params, limit_s);
           print_run("default", k, m, range, seed, run);
           if (!run.score_proven) break;
           score_reach = k;
           if (run.distance_proven) distance_reach = k;
+          if (until_distance_fails && !run.distance_proven) break;
         }
         summary.push_back("m=" + std::to_string(m) + " FR=" + range + " seed=" + std::to_string(seed) +
                           ": score proven up to K=" + std::to_string(score_reach) +
@@ -173,6 +179,8 @@ int main(int argc, char** argv) {
   int seeds = -1;
   int only_m = -1;
   std::string only_range;
+  bool score_only = false;
+  bool until_distance_fails = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     const auto value = [&]() { return i + 1 < argc ? std::atof(argv[++i]) : 0.0; };
@@ -184,8 +192,10 @@ int main(int argc, char** argv) {
     else if (arg == "--seeds") seeds = static_cast<int>(value());
     else if (arg == "--m") only_m = static_cast<int>(value());
     else if (arg == "--range" && i + 1 < argc) only_range = argv[++i];
+    else if (arg == "--score-only") score_only = true;
+    else if (arg == "--until-distance-fails") until_distance_fails = true;
     else {
-      std::fprintf(stderr, "usage: %s [--full | --ablation] [--limit S] [--step K] [--kmax K] [--seeds N] [--m M] [--range R]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--full | --ablation] [--limit S] [--step K] [--kmax K] [--seeds N] [--m M] [--range R] [--score-only] [--until-distance-fails]\n", argv[0]);
       return 2;
     }
   }
@@ -195,7 +205,7 @@ int main(int argc, char** argv) {
     if (k_max <= 0) k_max = full ? 150 : 20;
     if (seeds <= 0) seeds = full ? 5 : 1;
     if (step <= 0) step = 5;
-    return reach(full, limit_s, step, k_max, seeds, only_m, only_range);
+    return reach(full, limit_s, step, k_max, seeds, only_m, only_range, score_only, until_distance_fails);
   } catch (const std::exception& error) {
     std::fprintf(stderr, "error: %s\n", error.what());
     return 2;

@@ -149,6 +149,13 @@ void add_solver_parameter_options(CLI::App& command, SolverParameterArgs& args) 
   mip->add_flag("!--no-incompatibility-cuts", options.mip.incompatibility_cuts, "no incompatibility cuts");
   mip->add_flag("!--no-distance-phase", options.mip.distance_phase, "skip minimising distance at the optimal score");
   mip->add_flag("!--no-warm-start", options.mip.warm_start, "no heuristic start");
+  mip->add_flag("!--no-route-bound", options.mip.route_bound, "no column-generation route bound before branch-and-cut");
+  mip->add_option("--route-bound-share", options.mip.route_bound_share,
+                  "most of the time left the route bound may take")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  mip->add_flag("!--no-route-enumeration", options.mip.route_enumeration,
+                "no route enumeration when the route bound leaves a gap");
   mip->add_flag("--cbc-cuts", options.mip.cbc_cuts, "also run CBC's own cut generators");
   mip->add_option("--warm-start-solver", options.mip.warm_start_solver,
                   "heuristic seeding CBC besides NN (mmas-ls, mmas, nn)")

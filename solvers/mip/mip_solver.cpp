@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@
 #include <OsiCuts.hpp>
 #include <OsiRowCut.hpp>
 
+#include "solvers/mip/route_bound.h"
+#include "solvers/mip/route_enumeration.h"
 #include "solvers/mip/top_cuts.h"
 #include "solvers/mip/top_formulation.h"
 #include "solvers/nn/nn_solver.h"
@@ -368,6 +371,34 @@ Score round_score_bound(double bound, Score granularity) {
          granularity;
 }
 
+// The solution's routes in the formulation's local numbering (targets it does not have are left out).
+std::vector<std::vector<int>> local_routes(const TopFormulation& f, const Solution& solution) {
+  std::vector<int> local_of(f.node_of.empty() ? 0 : static_cast<std::size_t>(*std::max_element(f.node_of.begin(), f.node_of.end()) + 1), -1);
+  for (int local = 1; local <= f.num_targets(); ++local) local_of[static_cast<std::size_t>(f.node_of[static_cast<std::size_t>(local)])] = local;
+  std::vector<std::vector<int>> routes;
+  for (const Route& route : solution.routes) {
+    std::vector<int> local;
+    for (NodeIndex node : route.targets) {
+      if (node >= 0 && static_cast<std::size_t>(node) < local_of.size() && local_of[static_cast<std::size_t>(node)] > 0) {
+        local.push_back(local_of[static_cast<std::size_t>(node)]);
+      }
+    }
+    if (!local.empty()) routes.push_back(std::move(local));
+  }
+  return routes;
+}
+
+// Local routes back in instance numbering.
+Solution global_routes(const TopFormulation& f, const std::vector<std::vector<int>>& routes) {
+  Solution solution;
+  for (const auto& local : routes) {
+    Route route;
+    for (int t : local) route.targets.push_back(f.node_of[static_cast<std::size_t>(t)]);
+    solution.routes.push_back(std::move(route));
+  }
+  return solution;
+}
+
 // Drops targets from routes that do not fit (never expected: CBC's candidates pass an exact check).
 bool repair_ranges(const Instance& instance, Solution& solution) {
   bool repaired = false;
@@ -480,19 +511,83 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     details["nodes"] = 0;
     details["cuts"] = {{"connectivity", 0}, {"incompatibility", 0}, {"infeasible_path", 0}};
     details["phase"] = {{"score", {{"ran", false}, {"proven", true}}},
-                        {"distance", {{"ran", false}, {"proven", true}}}};
+                        {"distance", {{"ran", false}, {"proven", true}, {"method", "none"}}}};
     result.stats.time_s = context.deadline.elapsed_s();
     return result;
   }
 
   std::vector<double> start;
   bool have_start = false;
+  Solution warm;
   if (params_.warm_start) {
-    const Solution warm = warm_start(instance, context, details);
+    warm = warm_start(instance, context, details);
     have_start = mip::encode_solution(formulation, instance, warm, start);
   }
+  Score start_score = have_start ? score_of(formulation, start) : 0;
+
+  // The route bound caps the score before branch-and-cut starts.
+  Score score_cap = reachable_score;
+  std::optional<mip::RouteBound> route_bound_kept;  // its duals also serve phase 2
+  if (params_.route_bound && !context.deadline.expired()) {
+    const double remaining = context.deadline.remaining_s();
+    const Deadline bound_deadline(std::isfinite(remaining) ? std::max(1e-3, remaining * params_.route_bound_share) : 0.0,
+                                  context.deadline.stop_flag());
+    mip::RouteBoundOptions bound_options;
+    if (have_start) {
+      // Enough once the bound rounds down to the start's score (with room for round_score_bound's
+      // tolerance): that is the proof.
+      const double next_step = static_cast<double>(start_score + granularity);
+      bound_options.stop_below = next_step - 2e-6 * std::max(1.0, next_step);
+    }
+    const mip::RouteBound route_bound =
+        mip::compute_route_bound(formulation, local_routes(formulation, warm), bound_options, bound_deadline);
+    details["route_bound"] = route_bound.to_json();
+    if (std::isfinite(route_bound.bound)) {
+      const Score rounded = round_score_bound(route_bound.bound, granularity);
+      // Below a feasible score it would be an LP accident, never a proof: tests watch this flag.
+      if (rounded < start_score) details["route_bound_below_start"] = true;
+      score_cap = std::min(score_cap, std::max(start_score, rounded));
+    }
+    route_bound_kept = route_bound;
+    if (params_.route_enumeration && have_start && score_cap > start_score && std::isfinite(route_bound.bound) &&
+        !context.deadline.expired()) {
+      // Is there a solution one score step better than the start? Only routes the duals price
+      // high enough can be part of it.
+      const double left = context.deadline.remaining_s();
+      const Deadline packing_deadline(std::isfinite(left) ? std::max(1e-3, left * params_.route_bound_share) : 0.0,
+                                      context.deadline.stop_flag());
+      const mip::RoutePacking packing =
+          mip::pack_enumerated_routes(formulation, route_bound, start_score + granularity, mip::PackingGoal::most_score,
+                                      mip::EnumerationOptions{}, packing_deadline);
+      details["route_enumeration"] = packing.to_json();
+      if (packing.complete) {
+        if (!packing.found) {
+          score_cap = start_score;  // proven: nothing reaches the next score step
+        } else {
+          // A better solution than the start (its routes were enumerated, so they fit the range).
+          std::vector<double> better;
+          if (mip::encode_solution(formulation, instance, global_routes(formulation, packing.routes), better)) {
+            start = std::move(better);
+            start_score = score_of(formulation, start);
+            details["warm_start"]["source"] = "route-enumeration";
+            details["warm_start"]["score"] = start_score;
+            details["warm_start"]["distance"] = distance_of(formulation, start.data());
+          }
+        }
+      }
+    }
+  }
+  details["route_bound_cap"] = score_cap;
 
   OsiClpSolverInterface lp = build_lp(formulation);
+  if (score_cap < reachable_score) {
+    // A valid cut: no solution scores more than the route bound.
+    CoinPackedVector cap_row;
+    for (int t = 1; t <= formulation.num_targets(); ++t) {
+      cap_row.insert(formulation.y_column(t), static_cast<double>(formulation.score[static_cast<std::size_t>(t)]));
+    }
+    lp.addRow(cap_row, -COIN_DBL_MAX, static_cast<double>(score_cap));
+  }
   auto counters = std::make_shared<mip::CutCounters>();
 
   // Phase 1: maximise the score (CBC minimises, so the objective is -score).
@@ -512,7 +607,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     }
     progress.bound = in_distance_phase ? static_cast<double>(proven_score)
                                        : static_cast<double>(std::min(
-                                             reachable_score, round_score_bound(-model.getBestPossibleObjValue(), granularity)));
+                                             score_cap, round_score_bound(-model.getBestPossibleObjValue(), granularity)));
     context.progress(progress);
   };
 
@@ -525,16 +620,18 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   setup.report = report;
   if (have_start) {
     setup.start = &start;
-    setup.start_objective = -static_cast<double>(score_of(formulation, start));
+    setup.start_objective = -static_cast<double>(start_score);
   }
-  const PhaseOutcome score_phase = solve_phase(lp, setup);
+  // When the start already meets the route bound, phase 1 has nothing left to prove.
+  const bool start_meets_cap = have_start && start_score >= score_cap;
+  const PhaseOutcome score_phase = start_meets_cap ? PhaseOutcome{} : solve_phase(lp, setup);
 
   std::vector<double> best = score_phase.best.empty() ? (have_start ? start : std::vector<double>{})
                                                       : score_phase.best;
   const Score best_score = best.empty() ? 0 : score_of(formulation, best);
-  Score score_bound = reachable_score;
+  Score score_bound = score_cap;
   if (std::isfinite(score_phase.bound)) {
-    score_bound = std::min(reachable_score, round_score_bound(-score_phase.bound, granularity));
+    score_bound = std::min(score_cap, round_score_bound(-score_phase.bound, granularity));
   }
   score_bound = std::max(score_bound, best_score);
   const bool score_proven = score_phase.proven || best_score == score_bound;
@@ -542,7 +639,44 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   // Phase 2: the shortest set of routes with the proven score.
   PhaseOutcome distance_phase;
   bool distance_skipped_for_time = false;
-  if (params_.distance_phase && score_proven && !best.empty()) {
+  bool distance_by_enumeration = false;
+  if (params_.distance_phase && score_proven && !best.empty() && params_.route_enumeration && route_bound_kept &&
+      std::isfinite(route_bound_kept->bound) && !context.deadline.expired()) {
+    // Every solution with the optimal score is made of routes above the threshold for that score:
+    // the shortest packing of them is the proven phase-2 optimum. The threshold is tighter, and the
+    // routes fewer, with the converged LP's duals: column generation that stopped early for the
+    // score proof goes on here, from the proven solution's routes.
+    const auto share_of_time_left = [&]() {
+      const double left = context.deadline.remaining_s();
+      return Deadline(std::isfinite(left) ? std::max(1e-3, left * params_.route_bound_share) : 0.0,
+                      context.deadline.stop_flag());
+    };
+    if (route_bound_kept->reached_stop_below) {
+      const Solution proven = mip::decode_solution(formulation, best.data());
+      const mip::RouteBound converged = mip::compute_route_bound(formulation, local_routes(formulation, proven),
+                                                                 mip::RouteBoundOptions{}, share_of_time_left());
+      details["route_bound_distance_phase"] = converged.to_json();
+      if (std::isfinite(converged.bound)) route_bound_kept = converged;
+    }
+    const mip::RoutePacking packing =
+        mip::pack_enumerated_routes(formulation, *route_bound_kept, best_score, mip::PackingGoal::least_distance,
+                                    mip::EnumerationOptions{}, share_of_time_left());
+    details["distance_enumeration"] = packing.to_json();
+    std::vector<double> shortest;
+    if (packing.complete && packing.found && packing.best_score == best_score &&
+        mip::encode_solution(formulation, instance, global_routes(formulation, packing.routes), shortest) &&
+        distance_of(formulation, shortest.data()) <= distance_of(formulation, best.data()) + kDistanceCutoffIncrement) {
+      best = std::move(shortest);
+      distance_by_enumeration = true;
+      distance_phase.ran = true;
+      distance_phase.proven = true;
+      distance_phase.best = best;
+      distance_phase.objective = distance_phase.bound = distance_of(formulation, best.data());
+      distance_phase.nodes = packing.nodes;
+      distance_phase.time_s = packing.time_s;
+    }
+  }
+  if (params_.distance_phase && score_proven && !best.empty() && !distance_by_enumeration) {
     if (context.deadline.expired()) {
       distance_skipped_for_time = true;
     } else {
@@ -592,6 +726,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   details["phase"] = {{"score", phase_json(score_phase, -1.0)}, {"distance", phase_json(distance_phase, 1.0)}};
   details["phase"]["score"]["proven"] = score_proven;
   details["phase"]["distance"]["skipped_for_time"] = distance_skipped_for_time;
+  details["phase"]["distance"]["method"] = distance_by_enumeration ? "route-enumeration" : "branch-and-cut";
   if (repaired) details["repaired"] = true;
   result.stats.time_s = context.deadline.elapsed_s();
   return result;

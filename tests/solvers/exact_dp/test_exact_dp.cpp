@@ -22,15 +22,7 @@ using Spec = testing::TinySpec;
 using testing::make_instance;
 
 Spec random_spec(Rng& rng, int targets) {
-  Spec spec;
-  spec.closed = rng.below(2) == 0;
-  spec.start = {rng.uniform() * 10.0, rng.uniform() * 10.0};
-  spec.end = spec.closed ? spec.start : Point{rng.uniform() * 10.0, rng.uniform() * 10.0};
-  const bool unit = rng.below(2) == 0;
-  for (int i = 0; i < targets; ++i) {
-    spec.targets.push_back({rng.uniform() * 10.0, rng.uniform() * 10.0});
-    spec.scores.push_back(unit ? 1 : static_cast<Score>(1 + rng.below(9)));
-  }
+  Spec spec = testing::random_layout(rng, targets, [&rng] { return static_cast<Score>(1 + rng.below(9)); });
   spec.uavs = 1 + static_cast<int>(rng.below(3));
   spec.range = 8.0 + rng.uniform() * 22.0;
   return spec;

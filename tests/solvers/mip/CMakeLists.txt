@@ -1,6 +1,9 @@
 uavcover_add_test(test_mip
   SOURCES test_mip.cpp
   DEPENDS uavcover_solvers uavcover_validation)
+uavcover_add_test(test_route_bound
+  SOURCES test_route_bound.cpp
+  DEPENDS uavcover_solvers uavcover_validation)
 # The "never above optimal" check on subsampled ch150: MIP optimum vs NN and MMAS.
 uavcover_add_test(test_mip_ch150
   SOURCES test_mip_ch150.cpp

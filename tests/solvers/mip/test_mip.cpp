@@ -2,6 +2,7 @@
 // get right on its own (no cuts, coincident targets, broken triangle inequality, deadlines).
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,29 +19,7 @@ namespace {
 
 using Spec = testing::TinySpec;
 using testing::make_instance;
-
-// Tiny instances of every kind: 1-4 UAVs, unit or Chao-like integer scores, closed tours or
-// distinct depots, ranges from "few targets reachable" to "nearly all".
-Spec random_spec(Rng& rng, int targets) {
-  Spec spec;
-  spec.closed = rng.below(2) == 0;
-  spec.start = {rng.uniform() * 10.0, rng.uniform() * 10.0};
-  spec.end = spec.closed ? spec.start : Point{rng.uniform() * 10.0, rng.uniform() * 10.0};
-  const bool unit = rng.below(2) == 0;
-  for (int i = 0; i < targets; ++i) {
-    spec.targets.push_back({rng.uniform() * 10.0, rng.uniform() * 10.0});
-    spec.scores.push_back(unit ? 1 : static_cast<Score>(5 * (1 + rng.below(4))));
-  }
-  spec.uavs = 1 + static_cast<int>(rng.below(4));
-  Distance critical = 0.0;
-  for (const Point& p : spec.targets) {
-    critical = std::max(critical, std::hypot(p.x - spec.start.x, p.y - spec.start.y) +
-                                      std::hypot(p.x - spec.end.x, p.y - spec.end.y));
-  }
-  const double factors[] = {0.5, 0.75, 1.0, 1.5};
-  spec.range = std::max(critical, 1.0) * factors[rng.below(4)];
-  return spec;
-}
+using testing::random_spec;
 
 SolveResult run(const std::unique_ptr<Solver>& solver, const Instance& instance, double limit_s = 0.0) {
   SolveContext context;
@@ -62,13 +41,16 @@ bool distance_proven(const SolveResult& result) {
 
 // Solves with the MIP and the oracle; checks equal optimal scores, equal distances where phase 2
 // is proven, and a valid MIP solution.
-void expect_matches_oracle(const Instance& instance, const MipParams& params, int trial) {
+// `method`, when given, receives how phase 2 was proven ("route-enumeration" or "branch-and-cut").
+void expect_matches_oracle(const Instance& instance, const MipParams& params, int trial,
+                           std::string* method = nullptr) {
   const SolveResult mip = run(make_mip_solver(params), instance);
   const SolveResult dp = run(make_exact_dp_solver({}), instance);
   const ValidationReport report = validate(instance, mip.solution);
   ASSERT_TRUE(report.ok()) << "trial " << trial << ": " << report.summary();
   const Objective expected = objective(instance, dp.solution);
   EXPECT_TRUE(mip.stats.optimal) << "trial " << trial;
+  EXPECT_FALSE(mip.stats.details.contains("route_bound_below_start")) << "trial " << trial;
   EXPECT_EQ(report.score, expected.score) << "trial " << trial;
   ASSERT_TRUE(mip.stats.bound.has_value());
   EXPECT_EQ(*mip.stats.bound, static_cast<double>(expected.score)) << "trial " << trial;
@@ -76,18 +58,30 @@ void expect_matches_oracle(const Instance& instance, const MipParams& params, in
     EXPECT_TRUE(distance_proven(mip)) << "trial " << trial;
     EXPECT_NEAR(report.total_distance, expected.distance, 1e-6) << "trial " << trial;
   }
+  if (method != nullptr) *method = mip.stats.details["phase"]["distance"].value("method", std::string());
 }
 
 TEST(Mip, MatchesOracleOnTinyRandomInstances) {
   Rng rng(424242);
   int closed = 0;
   int weighted = 0;
+  int by_enumeration = 0;
   for (int trial = 0; trial < 48; ++trial) {
     const Spec spec = random_spec(rng, 4 + static_cast<int>(rng.below(7)));
     closed += spec.closed ? 1 : 0;
     weighted += spec.scores[0] != 1 ? 1 : 0;
-    expect_matches_oracle(make_instance(spec), MipParams{}, trial);
+    const Instance instance = make_instance(spec);
+    std::string method;
+    expect_matches_oracle(instance, MipParams{}, trial, &method);
+    by_enumeration += method == "route-enumeration" ? 1 : 0;
+    // Without the route bound, branch-and-cut on the arc model has to find the proof alone.
+    MipParams arc_model_only;
+    arc_model_only.route_bound = false;
+    expect_matches_oracle(instance, arc_model_only, trial, &method);
+    EXPECT_NE(method, "route-enumeration");  // "branch-and-cut", or "none" with nothing reachable
   }
+  // By default phase 2 is proven by route enumeration (branch-and-cut only when it gives up).
+  EXPECT_GT(by_enumeration, 40);
   // The mix really contains both kinds of depots and of scores.
   EXPECT_GT(closed, 5);
   EXPECT_LT(closed, 43);
@@ -100,6 +94,7 @@ TEST(Mip, FormulationIsExactWithoutAnyCutsOrWarmStart) {
   bare.incompatibility_cuts = false;
   bare.cbc_cuts = false;
   bare.warm_start = false;
+  bare.route_bound = false;
   Rng rng(99);
   for (int trial = 0; trial < 12; ++trial) {
     expect_matches_oracle(make_instance(random_spec(rng, 5 + static_cast<int>(rng.below(5)))), bare, trial);
@@ -124,6 +119,7 @@ TEST(Mip, CoincidentTargetsCannotFormAFreeCycle) {
     bare.incompatibility_cuts = false;
     bare.cbc_cuts = false;
     bare.warm_start = false;
+    bare.route_bound = false;
     const Instance instance = make_instance(spec);
     expect_matches_oracle(instance, bare, 0);
     expect_matches_oracle(instance, MipParams{}, 1);
@@ -133,18 +129,8 @@ TEST(Mip, CoincidentTargetsCannotFormAFreeCycle) {
 }
 
 TEST(Mip, BrokenTriangleInequalityIsHandled) {
-  // An explicit matrix where target 2 is 10 from the base but 1 from targets 1 and 3, which are
-  // 1 from the base: its own round trip is 20, yet 0 -> 1 -> 2 -> 3 -> 0 is 4. Raw depot distances
-  // would drop target 2; the shortest-path bounds must keep it.
-  InstanceBuilder builder;
-  builder.name("shortcut").add_node(0, 0).add_node(1, 1).add_node(2, 1).add_node(3, 1).add_node(4, 0);
-  DistanceMatrix d(5, 5);
-  d << 0, 1, 10, 1, 0,  //
-      1, 0, 1, 6, 1,    //
-      10, 1, 0, 1, 10,  //
-      1, 6, 1, 0, 1,    //
-      0, 1, 10, 1, 0;
-  const Instance instance = builder.distances(d).closed_tours(true).fleet(1, 4.0).build();
+  // Raw depot distances would drop target 2 (round trip 20); the shortest-path bounds must keep it.
+  const Instance instance = testing::shortcut_instance(1, 4.0);
   expect_matches_oracle(instance, MipParams{}, 0);
   const SolveResult all = run(make_mip_solver({}), instance);
   EXPECT_EQ(objective(instance, all.solution).score, 3);
@@ -201,8 +187,11 @@ TEST(Mip, SameInputSameAnswer) {
 TEST(Mip, ReportsDetails) {
   Rng rng(8);
   Spec spec = random_spec(rng, 9);
-  spec.uavs = 2;
-  const SolveResult result = run(make_mip_solver({}), make_instance(spec));
+  spec.uavs = 1;  // one UAV cannot cover every target, so phase 1 has something to prove
+  const Instance instance = make_instance(spec);
+  MipParams arc_model_only;
+  arc_model_only.route_bound = false;
+  const SolveResult result = run(make_mip_solver(arc_model_only), instance);
   const nlohmann::json& details = result.stats.details;
   for (const char* key : {"bound", "optimal", "gap", "nodes", "cuts", "phase", "root_lp_bound"}) {
     EXPECT_TRUE(details.contains(key)) << key;
@@ -210,8 +199,19 @@ TEST(Mip, ReportsDetails) {
   EXPECT_TRUE(details["cuts"].contains("connectivity"));
   EXPECT_TRUE(details["cuts"].contains("incompatibility"));
   EXPECT_TRUE(details["phase"]["score"].value("proven", false));
+  EXPECT_FALSE(details.contains("route_bound"));
   // The root LP bound is a relaxation: never below the proven optimum.
   EXPECT_GE(details["root_lp_bound"].get<double>() + 1e-6, details["bound"].get<double>());
+
+  const SolveResult with_routes = run(make_mip_solver({}), instance);
+  const nlohmann::json& route_bound = with_routes.stats.details["route_bound"];
+  for (const char* key : {"bound", "converged", "elementary", "lp_value", "rounds", "columns", "labels", "time_s"}) {
+    EXPECT_TRUE(route_bound.contains(key)) << key;
+  }
+  // Column generation ends converged, or early once its bound proves the warm start.
+  EXPECT_TRUE(route_bound.value("converged", false) || route_bound.value("reached_stop_below", false));
+  EXPECT_GE(route_bound["bound"].get<double>() + 1e-6, details["bound"].get<double>());
+  EXPECT_EQ(with_routes.stats.bound, result.stats.bound);
 }
 
 TEST(Mip, RejectsBadParameters) {
@@ -221,6 +221,11 @@ TEST(Mip, RejectsBadParameters) {
   MipParams unknown_heuristic;
   unknown_heuristic.warm_start_solver = "vroom";
   EXPECT_THROW(make_mip_solver(unknown_heuristic), std::invalid_argument);
+  for (const double share : {0.0, -0.5, 1.5}) {
+    MipParams bad_share;
+    bad_share.route_bound_share = share;
+    EXPECT_THROW(make_mip_solver(bad_share), std::invalid_argument) << share;
+  }
 }
 
 TEST(Mip, EveryWarmStartGivesTheSameOptimum) {

@@ -32,11 +32,10 @@ std::vector<Case> cases() {
   std::vector<Case> all;
   for (int i = 0; i < 30; ++i) {
     // K runs over 10..25, m over 1..4 and FR over the three ranges, in every combination of m and
-    // FR. With FR = CD and 2-3 UAVs the proof grows fast with K (docs/mip.md: about a minute at
-    // K = 21-25), so those cases keep K <= 18 to hold the test to CI time.
+    // FR. (Before the route bound, FR = CD with 2-3 UAVs took about a minute at K = 21-25 and was
+    // capped at K <= 18; the route bound proves those in about a second.)
     const int uavs = 1 + i % 4;
-    const bool hard = i % 3 == 1 && (uavs == 2 || uavs == 3);
-    const int targets = hard ? 10 + (7 * i) % 9 : 10 + (7 * i) % 16;
+    const int targets = 10 + (7 * i) % 16;
     all.push_back({targets, uavs, ranges[i % 3], static_cast<Seed>(101 + i)});
   }
   return all;
@@ -84,6 +83,7 @@ TEST(MipCh150, HeuristicsNeverExceedTheProvenOptimum) {
 
     const SolveResult exact = run(*mip, instance, c.seed);
     ASSERT_TRUE(exact.stats.optimal);
+    EXPECT_FALSE(exact.stats.details.contains("route_bound_below_start"));
     const Score optimum = validated_score(instance, exact.solution, "mip");
     ASSERT_TRUE(exact.stats.bound.has_value());
     EXPECT_EQ(*exact.stats.bound, static_cast<double>(optimum));

@@ -1,0 +1,142 @@
+#pragma once
+// The completion bound shared by route pricing and route enumeration.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+#include <vector>
+
+#include "solvers/mip/top_formulation.h"
+
+namespace uavcover::mip {
+
+// An upper bound on the reduced profit a path can still collect with a given length left. A path
+// through targets u_1..u_k has length >= Σ c(u_i), c(u) = (shortest arc into u + shortest arc out
+// of u) / 2, as every arc is shared by its two ends: so the fractional knapsack over the targets of
+// positive profit, with weights c, bounds it (in O(log K) per label, from prefix sums).
+class CompletionBound {
+ public:
+  CompletionBound(const TopFormulation& f, const std::vector<double>& profit, const std::vector<char>& candidate) {
+    const int end = f.end_node();
+    std::vector<Distance> shortest_in(static_cast<std::size_t>(end + 1), std::numeric_limits<Distance>::infinity());
+    std::vector<Distance> shortest_out(static_cast<std::size_t>(end + 1), std::numeric_limits<Distance>::infinity());
+    for (const Arc& arc : f.arcs) {
+      shortest_out[static_cast<std::size_t>(arc.tail)] = std::min(shortest_out[static_cast<std::size_t>(arc.tail)], arc.length);
+      shortest_in[static_cast<std::size_t>(arc.head)] = std::min(shortest_in[static_cast<std::size_t>(arc.head)], arc.length);
+    }
+    std::vector<std::pair<double, double>> items;  // (weight, profit)
+    for (int t = 1; t <= f.num_targets(); ++t) {
+      const double p = profit[static_cast<std::size_t>(t)];
+      if (!candidate[static_cast<std::size_t>(t)] || p <= 0.0) continue;
+      const double weight = 0.5 * (shortest_in[static_cast<std::size_t>(t)] + shortest_out[static_cast<std::size_t>(t)]);
+      if (!std::isfinite(weight)) continue;  // no route passes through it
+      if (weight <= 0.0) {
+        free_profit_ += p;
+      } else {
+        items.emplace_back(weight, p);
+      }
+    }
+    std::sort(items.begin(), items.end(), [](const auto& a, const auto& b) { return a.second * b.first > b.second * a.first; });
+    weight_prefix_.push_back(0.0);
+    profit_prefix_.push_back(0.0);
+    for (const auto& [weight, p] : items) {
+      weight_prefix_.push_back(weight_prefix_.back() + weight);
+      profit_prefix_.push_back(profit_prefix_.back() + p);
+      ratio_.push_back(p / weight);
+    }
+  }
+
+  double operator()(Distance left) const {
+    if (left <= 0.0) return free_profit_;
+    const auto whole = static_cast<std::size_t>(
+        std::upper_bound(weight_prefix_.begin(), weight_prefix_.end(), left) - weight_prefix_.begin() - 1);
+    double value = free_profit_ + profit_prefix_[whole];
+    if (whole < ratio_.size()) value += (left - weight_prefix_[whole]) * ratio_[whole];
+    return value;
+  }
+
+ private:
+  double free_profit_ = 0.0;
+  std::vector<double> weight_prefix_;
+  std::vector<double> profit_prefix_;
+  std::vector<double> ratio_;
+};
+
+
+// A second, usually much tighter, bound: the best reduced profit over *all* walks from a node to
+// the end depot within the length left, elementary or not, by dynamic programming over the length
+// in B buckets of width Δ. Arc lengths are rounded down to whole buckets and the length left too,
+// so every real completion fits its rounded budget and the value is an upper bound. A walk may
+// revisit targets, so it relaxes the routes. Arcs shorter than Δ would give free cycles: Δ is the
+// shortest arc between targets (at least FR / max_buckets), and a zero-bucket cycle that keeps
+// gaining switches the bound off (infinite) rather than loop.
+class WalkBound {
+ public:
+  WalkBound(const TopFormulation& f, const std::vector<double>& profit, int max_buckets = 2048) : end_(f.end_node()) {
+    Distance shortest = std::numeric_limits<Distance>::infinity();
+    for (const Arc& arc : f.arcs) {
+      if (f.is_target(arc.tail) && f.is_target(arc.head) && arc.length > 0.0) shortest = std::min(shortest, arc.length);
+    }
+    const Distance range = f.range_limit;
+    width_ = std::isfinite(shortest) ? std::max(shortest, range / max_buckets) : std::max(range, 1e-9);
+    buckets_ = static_cast<int>(std::floor(range / width_)) + 1;
+    const auto nodes = static_cast<std::size_t>(end_ + 1);
+    constexpr double kNone = -std::numeric_limits<double>::infinity();
+    best_.assign(nodes * static_cast<std::size_t>(buckets_), kNone);
+    std::vector<int> rounded(f.arcs.size());
+    for (std::size_t a = 0; a < f.arcs.size(); ++a) rounded[a] = static_cast<int>(std::floor(f.arcs[a].length / width_));
+    for (int b = 0; b < buckets_; ++b) {
+      // Within a bucket, zero-length arcs chain: relax until nothing changes (a gaining cycle of
+      // them would never stop, so after `nodes` passes the bound gives up).
+      for (std::size_t pass = 0;; ++pass) {
+        bool changed = false;
+        for (int v = 0; v < end_; ++v) {
+          double value = kNone;
+          for (int a : f.arcs_out[static_cast<std::size_t>(v)]) {
+            const int left = b - rounded[static_cast<std::size_t>(a)];
+            if (left < 0) continue;
+            const int head = f.arcs[static_cast<std::size_t>(a)].head;
+            if (head == end_) {
+              value = std::max(value, 0.0);
+            } else {
+              const double rest = at(head, left);
+              if (rest > kNone) value = std::max(value, profit[static_cast<std::size_t>(head)] + rest);
+            }
+          }
+          double& slot = best_[static_cast<std::size_t>(v) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b)];
+          if (value > slot + 1e-12) {
+            slot = value;
+            changed = true;
+          }
+        }
+        if (!changed) break;
+        if (pass > nodes) {
+          usable_ = false;
+          return;
+        }
+      }
+    }
+  }
+
+  // Upper bound on the reduced profit still to collect after `node` with `left` length to fly
+  // (-infinity: the end cannot be reached; +infinity when the bound is switched off).
+  double operator()(int node, Distance left) const {
+    if (!usable_) return std::numeric_limits<double>::infinity();
+    if (left < 0.0) return -std::numeric_limits<double>::infinity();
+    const int b = std::min(buckets_ - 1, static_cast<int>(std::floor(left / width_)));
+    return at(node, b);
+  }
+
+ private:
+  double at(int node, int b) const {
+    return best_[static_cast<std::size_t>(node) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b)];
+  }
+
+  int end_;
+  Distance width_ = 1.0;
+  int buckets_ = 1;
+  bool usable_ = true;
+  std::vector<double> best_;
+};
+
+}  // namespace uavcover::mip

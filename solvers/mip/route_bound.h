@@ -1,0 +1,66 @@
+#pragma once
+// A route-based upper bound on the score (docs/mip.md, "Route bound"): the LP relaxation of the
+// set-packing model over routes,
+//     max Σ_r p(r) λ_r   s.t.   Σ_r a_ir λ_r <= 1 (every target),   Σ_r λ_r <= m,   λ >= 0,
+// solved by column generation. Each column is one route that fits the range on its own, which the
+// arc model's LP cannot see (it spends m·FR as one budget), so this bound is much tighter.
+//
+// The pricing problem (the route of largest reduced profit) is solved exactly over ng-routes
+// (Baldacci, Mingozzi, Roberti 2011): a route may revisit a target only after leaving its
+// neighbourhood, so the LP may use a few non-elementary routes and the bound stays valid (it
+// relaxes the route set). When the LP optimum uses such a route, the neighbourhoods on its cycle
+// grow and the LP is solved again (decremental state-space relaxation).
+//
+// Whenever a pricing round finishes, the duals give a valid bound Σ π_i + m (μ + max(0, rc*)),
+// so a run stopped by the deadline or the label limit still returns the best bound it proved.
+#include <limits>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "solvers/deadline.h"
+#include "solvers/mip/top_formulation.h"
+
+namespace uavcover::mip {
+
+struct RouteBoundOptions {
+  int initial_neighbourhood = 8;   // ng-set size: the target and its nearest targets
+  int max_neighbourhood = 32;      // growth cap of the ng-sets (bit width of the label memory)
+  long long label_limit = 4'000'000;  // labels per pricing round; beyond it the round is abandoned
+  int columns_per_round = 40;      // best routes added to the master per pricing round
+  // Labels kept per node in the heuristic pricing tried before each exact round (0: exact only).
+  int heuristic_labels_per_node = 8;
+  // Stop as soon as the bound is below this: the caller needs no more (e.g. it proves its incumbent).
+  double stop_below = -std::numeric_limits<double>::infinity();
+};
+
+struct RouteBound {
+  // Upper bound on the score of any solution; +infinity until a pricing round has finished.
+  double bound = std::numeric_limits<double>::infinity();
+  bool converged = false;   // the master LP is optimal over all ng-routes
+  bool reached_stop_below = false;  // stopped early: bound < options.stop_below
+  bool elementary = false;  // ... and its solution uses elementary routes only
+  double lp_value = 0.0;    // last master LP value
+  int rounds = 0;           // exact pricing rounds
+  int heuristic_rounds = 0;
+  int columns = 0;          // columns in the master
+  int neighbourhood_growths = 0;
+  long long labels = 0;     // labels created over all rounds
+  bool stopped = false;     // cut short by the deadline or the label limit
+  double time_s = 0.0;
+  // The dual point that gives `bound`: π per local node (0 at the depots) and μ already raised by
+  // the best reduced profit, so every route r has p(r) − π(r) − μ <= 0 and
+  // bound = Σ π + m·μ. Empty while `bound` is infinite. Route enumeration starts from it.
+  std::vector<double> target_duals;
+  double fleet_dual = 0.0;
+
+  nlohmann::json to_json() const;
+};
+
+// Routes are given in the formulation's local numbering (targets 1..K, depots excluded); they seed
+// the master and need not be disjoint.
+RouteBound compute_route_bound(const TopFormulation& formulation,
+                               const std::vector<std::vector<int>>& start_routes,
+                               const RouteBoundOptions& options, const Deadline& deadline);
+
+}  // namespace uavcover::mip

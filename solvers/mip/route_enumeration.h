@@ -1,0 +1,55 @@
+#pragma once
+// Closing the last gap with routes (docs/mip.md, "Route enumeration"). Take the route bound's dual
+// point (π, μ), with bound D = Σ π + m·μ and every route's reduced profit p(r) − π(r) − μ <= 0. A
+// solution scoring at least T is at most m disjoint routes, and
+//     T <= Σ_r p(r) = Σ_r (p(r) − π(r) − μ) + Σ_r (π(r) + μ) <= Σ_r (reduced profit of r) + D,
+// so each of its routes has reduced profit >= T − D. When D − T is small those routes are few:
+// enumerate every elementary one (the shortest per target set), and solve the set packing over
+// them exactly (CBC). A packing optimum below T proves that no solution reaches T.
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "models/types.h"
+#include "solvers/deadline.h"
+#include "solvers/mip/route_bound.h"
+#include "solvers/mip/top_formulation.h"
+
+namespace uavcover::mip {
+
+// What the packing optimises: the most score (are there solutions scoring `target`?), or the
+// least total distance among solutions scoring at least `target` (phase 2, with `target` the
+// proven optimum: the routes of every such solution are above the same threshold).
+enum class PackingGoal { most_score, least_distance };
+
+struct EnumerationOptions {
+  long long label_limit = 3'000'000;  // partial paths; beyond it the enumeration gives up
+  long long route_limit = 200'000;    // target sets closed into routes; beyond it, gives up
+};
+
+struct RoutePacking {
+  // Every route at or above the threshold was enumerated and the packing solved to optimality:
+  // `best_score` is then the best score among solutions scoring at least `target`, or below it
+  // when there is none.
+  bool complete = false;
+  Score target = 0;
+  Score best_score = 0;
+  Distance total_distance = 0.0;
+  bool found = false;  // a packing scoring at least `target` exists (least_distance: the one given)
+  std::vector<std::vector<int>> routes;  // the best packing, local numbering, elementary
+  double threshold = 0.0;                // T − D
+  long long labels = 0;
+  long long routes_enumerated = 0;
+  long long nodes = 0;  // CBC nodes of the packing
+  const char* stopped_by = "";  // why it is not complete: "", "targets", "labels", "routes", "time"
+  double time_s = 0.0;
+
+  nlohmann::json to_json() const;
+};
+
+// Needs a finite `bound` (with its duals) and at most 63 targets (a target set is a 64-bit mask).
+RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const RouteBound& bound,
+                                    Score target, PackingGoal goal, const EnumerationOptions& options,
+                                    const Deadline& deadline);
+
+}  // namespace uavcover::mip

@@ -1,0 +1,223 @@
+// The column-generation route bound: never below the optimum (exact DP oracle), never above the arc
+// model's LP, independent of the starting ng-neighbourhoods once elementary, and still valid when
+// it is cut short. Route enumeration from its duals: finds an optimal solution when asked for the
+// optimum, and nothing when asked for more.
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "models/instance.h"
+#include "models/random.h"
+#include "solvers/exact_dp/exact_dp_solver.h"
+#include "solvers/mip/mip_solver.h"
+#include "solvers/mip/route_bound.h"
+#include "solvers/mip/route_enumeration.h"
+#include "solvers/mip/top_formulation.h"
+#include "tests/solvers/tiny_instance.h"
+#include "validation/validator.h"
+
+namespace uavcover {
+namespace {
+
+using mip::RouteBound;
+using mip::RouteBoundOptions;
+using testing::make_instance;
+using testing::random_spec;
+
+Objective optimal_objective(const Instance& instance) {
+  SolveContext context;
+  Rng rng(context.seed);
+  context.rng = &rng;
+  const SolveResult result = make_exact_dp_solver({})->solve(instance, context);
+  EXPECT_TRUE(result.stats.optimal);
+  return objective(instance, result.solution);
+}
+
+Score optimum(const Instance& instance) { return optimal_objective(instance).score; }
+
+RouteBound bound_of(const Instance& instance, RouteBoundOptions options = {}, Deadline deadline = Deadline()) {
+  return mip::compute_route_bound(mip::build_formulation(instance), {}, options, deadline);
+}
+
+TEST(RouteBound, NeverBelowTheOptimum) {
+  Rng rng(777);
+  int tight = 0;
+  int compared = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 4 + static_cast<int>(rng.below(8))));
+    const RouteBound bound = bound_of(instance);
+    const Score best = optimum(instance);
+    ASSERT_TRUE(bound.converged) << "trial " << trial;
+    EXPECT_FALSE(bound.stopped) << "trial " << trial;
+    EXPECT_GE(bound.bound + 1e-6, static_cast<double>(best)) << "trial " << trial;
+    EXPECT_LE(bound.bound, static_cast<double>(instance.total_score()) + 1e-6) << "trial " << trial;
+    tight += bound.bound < static_cast<double>(best) + 1.0 ? 1 : 0;
+    // Every mix of routes is a point of the arc model's LP, so the route LP is never weaker.
+    MipParams arc_model_only;
+    arc_model_only.route_bound = false;
+    arc_model_only.warm_start = false;
+    arc_model_only.distance_phase = false;
+    SolveContext context;
+    const SolveResult arc = make_mip_solver(arc_model_only)->solve(instance, context);
+    const nlohmann::json root_lp = arc.stats.details.value("root_lp_bound", nlohmann::json());
+    if (root_lp.is_number()) {
+      ++compared;
+      EXPECT_LE(bound.bound, root_lp.get<double>() + 1e-6) << "trial " << trial;
+    }
+  }
+  EXPECT_GE(compared, 40);
+  // It is a strong bound, not merely a valid one: most tiny instances are closed outright.
+  EXPECT_GE(tight, 40);
+}
+
+TEST(RouteBound, ElementaryValueDoesNotDependOnTheStartingNeighbourhoods) {
+  // With ng-sets of one target the pricing may return 2-cycles; the neighbourhoods must then grow
+  // until the LP solution is elementary, and the LP over elementary routes has one value.
+  Rng rng(31);
+  int grew = 0;
+  for (int trial = 0; trial < 25; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 6 + static_cast<int>(rng.below(6))));
+    RouteBoundOptions smallest;
+    smallest.initial_neighbourhood = 1;
+    const RouteBound from_one = bound_of(instance, smallest);
+    const RouteBound from_eight = bound_of(instance);
+    ASSERT_TRUE(from_one.converged && from_eight.converged) << "trial " << trial;
+    if (from_one.elementary && from_eight.elementary) {
+      EXPECT_NEAR(from_one.lp_value, from_eight.lp_value, 1e-6) << "trial " << trial;
+    }
+    grew += from_one.neighbourhood_growths > 0 ? 1 : 0;
+  }
+  EXPECT_GT(grew, 0) << "no instance exercised the neighbourhood growth";
+}
+
+TEST(RouteBound, BrokenTriangleInequalityKeepsTheBoundValid) {
+  // Pricing cannot leave out targets of zero reduced profit here: skipping one may lengthen a route.
+  for (const Distance range : {3.0, 4.0}) {
+    const Instance fleet = testing::shortcut_instance(1, range);
+    const RouteBound bound = bound_of(fleet);
+    EXPECT_TRUE(bound.converged);
+    EXPECT_GE(bound.bound + 1e-6, static_cast<double>(optimum(fleet))) << range;
+  }
+}
+
+TEST(RouteBound, CutShortItStillBoundsOrClaimsNothing) {
+  Rng rng(4);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 10));
+    const Score best = optimum(instance);
+    RouteBoundOptions starved;
+    starved.label_limit = 3;
+    starved.columns_per_round = 1;
+    const RouteBound limited = bound_of(instance, starved);
+    if (std::isfinite(limited.bound)) {
+      EXPECT_GE(limited.bound + 1e-6, static_cast<double>(best));
+    }
+    const RouteBound expired = bound_of(instance, {}, Deadline(1e-9));
+    EXPECT_TRUE(expired.stopped);
+    EXPECT_FALSE(expired.converged);
+    EXPECT_FALSE(std::isfinite(expired.bound));
+  }
+}
+
+TEST(RouteBound, StartRoutesJoinTheMaster) {
+  Rng rng(12);
+  const Instance instance = make_instance(random_spec(rng, 8));
+  const mip::TopFormulation formulation = mip::build_formulation(instance);
+  // The optimal routes, in local numbering.
+  SolveContext context;
+  Rng dp_rng(context.seed);
+  context.rng = &dp_rng;
+  const Solution best = make_exact_dp_solver({})->solve(instance, context).solution;
+  std::vector<std::vector<int>> routes;
+  for (const Route& route : best.routes) {
+    std::vector<int> local;
+    for (NodeIndex node : route.targets) {
+      for (int l = 1; l <= formulation.num_targets(); ++l) {
+        if (formulation.node_of[static_cast<std::size_t>(l)] == node) local.push_back(l);
+      }
+    }
+    routes.push_back(local);
+  }
+  ASSERT_FALSE(routes.empty());
+  const RouteBound plain = mip::compute_route_bound(formulation, {}, {}, Deadline());
+  const RouteBound seeded = mip::compute_route_bound(formulation, routes, {}, Deadline());
+  EXPECT_NEAR(plain.bound, seeded.bound, 1e-6);
+}
+
+// The packing's routes in instance numbering, checked by the validator; returns the validated score.
+Score validated_score(const Instance& instance, const mip::TopFormulation& formulation,
+                      const std::vector<std::vector<int>>& routes) {
+  ClaimedSolution claimed;
+  for (const auto& local : routes) {
+    std::vector<NodeIndex> route;
+    for (int t : local) route.push_back(formulation.node_of[static_cast<std::size_t>(t)]);
+    claimed.routes.push_back(route);
+  }
+  const ValidationReport report = validate_solution(instance, claimed);
+  EXPECT_TRUE(report.ok()) << report.summary();
+  return report.score;
+}
+
+TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
+  Rng rng(2024);
+  int gaps = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 6 + static_cast<int>(rng.below(6))));
+    const Objective exact = optimal_objective(instance);
+    const Score best = exact.score;
+    const mip::TopFormulation formulation = mip::build_formulation(instance);
+    RouteBound bound = mip::compute_route_bound(formulation, {}, {}, Deadline());
+    ASSERT_TRUE(bound.converged) << "trial " << trial;
+    // The route bound closes nearly every tiny instance by itself. Raising μ keeps the dual point
+    // feasible and loosens the bound by m·raise, leaving a gap the enumeration has to close.
+    const double raise = 0.6 + 0.4 * rng.uniform();
+    bound.fleet_dual += raise;
+    bound.bound += static_cast<double>(instance.uavs()) * raise;
+    // Asked for the optimum: an optimal solution is made of routes above the threshold.
+    const mip::RoutePacking at_optimum = mip::pack_enumerated_routes(formulation, bound, best, mip::PackingGoal::most_score, {}, Deadline());
+    ASSERT_TRUE(at_optimum.complete) << "trial " << trial << ": " << at_optimum.stopped_by;
+    EXPECT_TRUE(at_optimum.found) << "trial " << trial;
+    EXPECT_EQ(at_optimum.best_score, best) << "trial " << trial;
+    EXPECT_EQ(validated_score(instance, formulation, at_optimum.routes), best) << "trial " << trial;
+    // The shortest packing at the optimal score is the oracle's shortest optimal solution.
+    const mip::RoutePacking shortest =
+        mip::pack_enumerated_routes(formulation, bound, best, mip::PackingGoal::least_distance, {}, Deadline());
+    ASSERT_TRUE(shortest.complete && shortest.found) << "trial " << trial;
+    EXPECT_EQ(validated_score(instance, formulation, shortest.routes), best) << "trial " << trial;
+    EXPECT_NEAR(shortest.total_distance, exact.distance, 1e-6) << "trial " << trial;
+    // Asked for one more than the optimum: there is no such solution.
+    const mip::RoutePacking above = mip::pack_enumerated_routes(formulation, bound, best + 1, mip::PackingGoal::most_score, {}, Deadline());
+    ASSERT_TRUE(above.complete) << "trial " << trial;
+    EXPECT_FALSE(above.found) << "trial " << trial;
+    EXPECT_LT(above.best_score, best + 1) << "trial " << trial;
+    gaps += static_cast<double>(best) + 1.0 <= bound.bound ? 1 : 0;
+  }
+  // Most of them need the enumeration (the loosened bound alone does not exclude best + 1).
+  EXPECT_GE(gaps, 20);
+}
+
+TEST(RouteEnumeration, GivesUpWithoutClaimingAnything) {
+  Rng rng(6);
+  testing::TinySpec spec = random_spec(rng, 10);
+  spec.uavs = 2;
+  spec.range = 20.0;
+  const Instance instance = make_instance(spec);
+  const Score best = optimum(instance);
+  ASSERT_GT(best, 0);
+  const mip::TopFormulation formulation = mip::build_formulation(instance);
+  const RouteBound bound = mip::compute_route_bound(formulation, {}, {}, Deadline());
+  mip::EnumerationOptions starved;
+  starved.label_limit = 1;  // the start alone
+  const mip::RoutePacking limited = mip::pack_enumerated_routes(formulation, bound, best, mip::PackingGoal::most_score, starved, Deadline());
+  EXPECT_FALSE(limited.complete);
+  EXPECT_STREQ(limited.stopped_by, "labels");
+  const RouteBound none = mip::compute_route_bound(formulation, {}, {}, Deadline(1e-9));
+  ASSERT_FALSE(std::isfinite(none.bound));
+  const mip::RoutePacking without_duals = mip::pack_enumerated_routes(formulation, none, best, mip::PackingGoal::most_score, {}, Deadline());
+  EXPECT_FALSE(without_duals.complete);
+}
+
+}  // namespace
+}  // namespace uavcover
