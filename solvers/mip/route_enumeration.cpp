@@ -12,7 +12,6 @@
 #include <CbcModel.hpp>
 
 #include <CoinPackedMatrix.hpp>
-#include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
 
 #include "solvers/mip/completion_bound.h"
@@ -153,22 +152,31 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
   }
   const bool by_distance = goal == PackingGoal::least_distance;
   const int rows = targets + 1 + (by_distance ? 1 : 0);
-  CoinPackedMatrix matrix(true, 0, 0);
-  matrix.setDimensions(rows, 0);
+  // Column-major arrays, and the matrix built once: appending columns one by one reallocates the
+  // whole matrix each time (quadratic: minutes at 100 000 routes).
+  std::vector<CoinBigIndex> starts{0};
+  std::vector<int> row_of;
+  std::vector<double> entry;
   std::vector<double> cost;
   for (const auto& [visited, last, length] : columns) {
-    CoinPackedVector column;
     double score = 0.0;
     for (int t = 1; t <= targets; ++t) {
       if ((visited & bit(t)) == 0) continue;
-      column.insert(t - 1, 1.0);
+      row_of.push_back(t - 1);
+      entry.push_back(1.0);
       score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
     }
-    column.insert(targets, 1.0);
-    if (by_distance) column.insert(targets + 1, score);
-    matrix.appendCol(column);
+    row_of.push_back(targets);
+    entry.push_back(1.0);
+    if (by_distance) {
+      row_of.push_back(targets + 1);
+      entry.push_back(score);
+    }
+    starts.push_back(static_cast<CoinBigIndex>(entry.size()));
     cost.push_back(by_distance ? length : -score);
   }
+  const CoinPackedMatrix matrix(true, rows, static_cast<int>(columns.size()), static_cast<CoinBigIndex>(entry.size()),
+                                entry.data(), row_of.data(), starts.data(), nullptr);
   std::vector<double> row_upper(static_cast<std::size_t>(targets), 1.0);
   row_upper.push_back(static_cast<double>(f.uavs));
   std::vector<double> row_lower(row_upper.size(), -COIN_DBL_MAX);
