@@ -441,8 +441,10 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
       break;
     }
     // The duals, with μ raised by the best reduced profit, are feasible for the dual of the full
-    // route LP: their objective bounds every solution's score.
-    const double raised_mu = mu + std::max(0.0, pricing.best);
+    // route LP: their objective bounds every solution's score. Pricing prunes what cannot beat
+    // kImprovingProfit, so the best it reports is exact only above that: μ is raised by at least
+    // that much.
+    const double raised_mu = mu + std::max(kImprovingProfit, pricing.best);
     const double lagrangian = dual_total + static_cast<double>(f.uavs) * raised_mu;
     if (lagrangian < result.bound) {
       result.bound = lagrangian;
