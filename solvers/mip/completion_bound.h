@@ -1,5 +1,6 @@
 #pragma once
-// The completion bound shared by route pricing and route enumeration.
+// What route pricing and route enumeration share: bounds on the reduced profit a partial path can
+// still collect, and the lengths of the arcs that close a route.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -138,5 +139,30 @@ class WalkBound {
   bool usable_ = true;
   std::vector<double> best_;
 };
+
+// The smaller of the two bounds above, for a path at `node` that has flown `flown`.
+class ProspectBound {
+ public:
+  ProspectBound(const TopFormulation& f, const std::vector<double>& profit, const std::vector<char>& candidate)
+      : range_limit_(f.range_limit), knapsack_(f, profit, candidate), walk_(f, profit) {}
+  double operator()(int node, Distance flown) const {
+    const Distance left = range_limit_ - flown;
+    return std::min(knapsack_(left), walk_(node, left));
+  }
+
+ private:
+  Distance range_limit_;
+  CompletionBound knapsack_;
+  WalkBound walk_;
+};
+
+// Per local node, the length of its arc into the end depot (+infinity: none).
+inline std::vector<Distance> closing_lengths(const TopFormulation& f) {
+  std::vector<Distance> closing(static_cast<std::size_t>(f.end_node() + 1), std::numeric_limits<Distance>::infinity());
+  for (int arc : f.arcs_in[static_cast<std::size_t>(f.end_node())]) {
+    closing[static_cast<std::size_t>(f.arcs[static_cast<std::size_t>(arc)].tail)] = f.arcs[static_cast<std::size_t>(arc)].length;
+  }
+  return closing;
+}
 
 }  // namespace uavcover::mip

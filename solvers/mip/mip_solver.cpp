@@ -28,6 +28,7 @@
 #include <OsiCuts.hpp>
 #include <OsiRowCut.hpp>
 
+#include "solvers/lp_rows.h"
 #include "solvers/mip/route_bound.h"
 #include "solvers/mip/route_enumeration.h"
 #include "solvers/mip/top_cuts.h"
@@ -104,23 +105,8 @@ OsiClpSolverInterface build_lp(const TopFormulation& f) {
     if (f.flow_lower(static_cast<int>(a)) > upper) column_upper[static_cast<std::size_t>(f.x_column(static_cast<int>(a)))] = 0.0;
   }
 
-  // Rows are gathered as triplets and the matrix is built once: appending rows one by one
-  // reallocates the whole matrix each time (quadratic; minutes on full ch150).
-  std::vector<int> entry_row;
-  std::vector<int> entry_column;
-  std::vector<double> entry_value;
-  std::vector<double> row_lower;
-  std::vector<double> row_upper;
-  const auto add_row = [&](const CoinPackedVector& row, double lower, double upper) {
-    const int index = static_cast<int>(row_lower.size());
-    for (int k = 0; k < row.getNumElements(); ++k) {
-      entry_row.push_back(index);
-      entry_column.push_back(row.getIndices()[k]);
-      entry_value.push_back(row.getElements()[k]);
-    }
-    row_lower.push_back(lower);
-    row_upper.push_back(upper);
-  };
+  LpRows rows;
+  const auto add_row = [&rows](const CoinPackedVector& row, double lower, double upper) { rows.add(row, lower, upper); };
   const double infinity = COIN_DBL_MAX;
 
   CoinPackedVector fleet;
@@ -166,12 +152,8 @@ OsiClpSolverInterface build_lp(const TopFormulation& f) {
     add_row(upper, -infinity, 0.0);
   }
 
-  CoinPackedMatrix matrix(false, entry_row.data(), entry_column.data(), entry_value.data(),
-                          static_cast<CoinBigIndex>(entry_value.size()));
-  matrix.setDimensions(static_cast<int>(row_lower.size()), columns);
   OsiClpSolverInterface lp;
-  lp.loadProblem(matrix, column_lower.data(), column_upper.data(), objective.data(), row_lower.data(),
-                 row_upper.data());
+  rows.load_into(lp, columns, column_lower.data(), column_upper.data(), objective.data());
   const int binaries = static_cast<int>(f.arcs.size()) + f.num_targets();
   for (int column = 0; column < binaries; ++column) lp.setInteger(column);
   return lp;
@@ -371,32 +353,17 @@ Score round_score_bound(double bound, Score granularity) {
          granularity;
 }
 
-// The solution's routes in the formulation's local numbering (targets it does not have are left out).
-std::vector<std::vector<int>> local_routes(const TopFormulation& f, const Solution& solution) {
-  std::vector<int> local_of(f.node_of.empty() ? 0 : static_cast<std::size_t>(*std::max_element(f.node_of.begin(), f.node_of.end()) + 1), -1);
-  for (int local = 1; local <= f.num_targets(); ++local) local_of[static_cast<std::size_t>(f.node_of[static_cast<std::size_t>(local)])] = local;
-  std::vector<std::vector<int>> routes;
-  for (const Route& route : solution.routes) {
-    std::vector<int> local;
-    for (NodeIndex node : route.targets) {
-      if (node >= 0 && static_cast<std::size_t>(node) < local_of.size() && local_of[static_cast<std::size_t>(node)] > 0) {
-        local.push_back(local_of[static_cast<std::size_t>(node)]);
-      }
-    }
-    if (!local.empty()) routes.push_back(std::move(local));
-  }
-  return routes;
+// A deadline for a step that may take `share` of the time `deadline` has left.
+Deadline share_of_time_left(const Deadline& deadline, double share) {
+  const double left = deadline.remaining_s();
+  return Deadline(std::isfinite(left) ? std::max(1e-3, left * share) : 0.0, deadline.stop_flag());
 }
 
-// Local routes back in instance numbering.
-Solution global_routes(const TopFormulation& f, const std::vector<std::vector<int>>& routes) {
-  Solution solution;
-  for (const auto& local : routes) {
-    Route route;
-    for (int t : local) route.targets.push_back(f.node_of[static_cast<std::size_t>(t)]);
-    solution.routes.push_back(std::move(route));
-  }
-  return solution;
+// Σ p_i y_i, the score as a row.
+CoinPackedVector score_row(const TopFormulation& f) {
+  CoinPackedVector row;
+  for (int t = 1; t <= f.num_targets(); ++t) row.insert(f.y_column(t), static_cast<double>(f.score[static_cast<std::size_t>(t)]));
+  return row;
 }
 
 // Drops targets from routes that do not fit (never expected: CBC's candidates pass an exact check).
@@ -464,13 +431,11 @@ Solution MipSolver::warm_start(const Instance& instance, SolveContext& context,
     SolverOptions options;
     options.mmas.iterations = params_.warm_start_iterations;
     // A quarter of the time left at most: the MIP needs the rest.
-    const double remaining = context.deadline.remaining_s();
     SolveContext sub;
     sub.seed = Rng::derive(context.seed, 0x6d6970 /* "mip" */).next();
     Rng sub_rng(sub.seed);
     sub.rng = &sub_rng;
-    sub.deadline = Deadline(std::isfinite(remaining) ? std::max(1e-3, remaining / 4) : 0.0,
-                            context.deadline.stop_flag());
+    sub.deadline = share_of_time_left(context.deadline, 0.25);
     sub.threads = context.threads;
     const SolveResult found = make_solver(heuristic, options)->solve(instance, sub);
     if (is_better(objective(instance, found.solution), objective(instance, best))) {
@@ -529,9 +494,6 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   Score score_cap = reachable_score;
   std::optional<mip::RouteBound> route_bound_kept;  // its duals also serve phase 2
   if (params_.route_bound && !context.deadline.expired()) {
-    const double remaining = context.deadline.remaining_s();
-    const Deadline bound_deadline(std::isfinite(remaining) ? std::max(1e-3, remaining * params_.route_bound_share) : 0.0,
-                                  context.deadline.stop_flag());
     mip::RouteBoundOptions bound_options;
     if (have_start) {
       // Enough once the bound rounds down to the start's score (with room for round_score_bound's
@@ -539,8 +501,9 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
       const double next_step = static_cast<double>(start_score + granularity);
       bound_options.stop_below = next_step - 2e-6 * std::max(1.0, next_step);
     }
-    const mip::RouteBound route_bound =
-        mip::compute_route_bound(formulation, local_routes(formulation, warm), bound_options, bound_deadline);
+    route_bound_kept = mip::compute_route_bound(formulation, mip::local_routes(formulation, instance, warm), bound_options,
+                                                share_of_time_left(context.deadline, params_.route_bound_share));
+    const mip::RouteBound& route_bound = *route_bound_kept;
     details["route_bound"] = route_bound.to_json();
     if (std::isfinite(route_bound.bound)) {
       const Score rounded = round_score_bound(route_bound.bound, granularity);
@@ -548,17 +511,13 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
       if (rounded < start_score) details["route_bound_below_start"] = true;
       score_cap = std::min(score_cap, std::max(start_score, rounded));
     }
-    route_bound_kept = route_bound;
     if (params_.route_enumeration && have_start && score_cap > start_score && std::isfinite(route_bound.bound) &&
         !context.deadline.expired()) {
       // Is there a solution one score step better than the start? Only routes the duals price
       // high enough can be part of it.
-      const double left = context.deadline.remaining_s();
-      const Deadline packing_deadline(std::isfinite(left) ? std::max(1e-3, left * params_.route_bound_share) : 0.0,
-                                      context.deadline.stop_flag());
       const mip::RoutePacking packing =
           mip::pack_enumerated_routes(formulation, route_bound, start_score + granularity, mip::PackingGoal::most_score,
-                                      mip::EnumerationOptions{}, packing_deadline);
+                                      mip::EnumerationOptions{}, share_of_time_left(context.deadline, params_.route_bound_share));
       details["route_enumeration"] = packing.to_json();
       if (packing.complete) {
         if (!packing.found) {
@@ -566,7 +525,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
         } else {
           // A better solution than the start (its routes were enumerated, so they fit the range).
           std::vector<double> better;
-          if (mip::encode_solution(formulation, instance, global_routes(formulation, packing.routes), better)) {
+          if (mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), better)) {
             start = std::move(better);
             start_score = score_of(formulation, start);
             details["warm_start"]["source"] = "route-enumeration";
@@ -582,11 +541,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   OsiClpSolverInterface lp = build_lp(formulation);
   if (score_cap < reachable_score) {
     // A valid cut: no solution scores more than the route bound.
-    CoinPackedVector cap_row;
-    for (int t = 1; t <= formulation.num_targets(); ++t) {
-      cap_row.insert(formulation.y_column(t), static_cast<double>(formulation.score[static_cast<std::size_t>(t)]));
-    }
-    lp.addRow(cap_row, -COIN_DBL_MAX, static_cast<double>(score_cap));
+    lp.addRow(score_row(formulation), -COIN_DBL_MAX, static_cast<double>(score_cap));
   }
   auto counters = std::make_shared<mip::CutCounters>();
 
@@ -640,31 +595,28 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   PhaseOutcome distance_phase;
   bool distance_skipped_for_time = false;
   bool distance_by_enumeration = false;
-  if (params_.distance_phase && score_proven && !best.empty() && params_.route_enumeration && route_bound_kept &&
-      std::isfinite(route_bound_kept->bound) && !context.deadline.expired()) {
+  const bool distance_wanted = params_.distance_phase && score_proven && !best.empty();
+  if (distance_wanted && params_.route_enumeration && route_bound_kept && std::isfinite(route_bound_kept->bound) &&
+      !context.deadline.expired()) {
     // Every solution with the optimal score is made of routes above the threshold for that score:
     // the shortest packing of them is the proven phase-2 optimum. The threshold is tighter, and the
     // routes fewer, with the converged LP's duals: column generation that stopped early for the
     // score proof goes on here, from the proven solution's routes.
-    const auto share_of_time_left = [&]() {
-      const double left = context.deadline.remaining_s();
-      return Deadline(std::isfinite(left) ? std::max(1e-3, left * params_.route_bound_share) : 0.0,
-                      context.deadline.stop_flag());
-    };
     if (route_bound_kept->reached_stop_below) {
       const Solution proven = mip::decode_solution(formulation, best.data());
-      const mip::RouteBound converged = mip::compute_route_bound(formulation, local_routes(formulation, proven),
-                                                                 mip::RouteBoundOptions{}, share_of_time_left());
+      const mip::RouteBound converged = mip::compute_route_bound(formulation, mip::local_routes(formulation, instance, proven),
+                                                                 mip::RouteBoundOptions{},
+                                                                 share_of_time_left(context.deadline, params_.route_bound_share));
       details["route_bound_distance_phase"] = converged.to_json();
       if (std::isfinite(converged.bound)) route_bound_kept = converged;
     }
     const mip::RoutePacking packing =
         mip::pack_enumerated_routes(formulation, *route_bound_kept, best_score, mip::PackingGoal::least_distance,
-                                    mip::EnumerationOptions{}, share_of_time_left());
+                                    mip::EnumerationOptions{}, share_of_time_left(context.deadline, params_.route_bound_share));
     details["distance_enumeration"] = packing.to_json();
     std::vector<double> shortest;
     if (packing.complete && packing.found && packing.best_score == best_score &&
-        mip::encode_solution(formulation, instance, global_routes(formulation, packing.routes), shortest) &&
+        mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
         distance_of(formulation, shortest.data()) <= distance_of(formulation, best.data()) + kDistanceCutoffIncrement) {
       best = std::move(shortest);
       distance_by_enumeration = true;
@@ -676,21 +628,17 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
       distance_phase.time_s = packing.time_s;
     }
   }
-  if (params_.distance_phase && score_proven && !best.empty() && !distance_by_enumeration) {
+  if (distance_wanted && !distance_by_enumeration) {
     if (context.deadline.expired()) {
       distance_skipped_for_time = true;
     } else {
       OsiClpSolverInterface distance_lp(lp);
-      CoinPackedVector score_row;
-      for (int t = 1; t <= formulation.num_targets(); ++t) {
-        distance_lp.setObjCoeff(formulation.y_column(t), 0.0);
-        score_row.insert(formulation.y_column(t), static_cast<double>(formulation.score[static_cast<std::size_t>(t)]));
-      }
+      for (int t = 1; t <= formulation.num_targets(); ++t) distance_lp.setObjCoeff(formulation.y_column(t), 0.0);
       for (std::size_t a = 0; a < formulation.arcs.size(); ++a) {
         distance_lp.setObjCoeff(formulation.x_column(static_cast<int>(a)), formulation.arcs[a].length);
       }
       // Scores are integers: >= best - 0.5 is the same as = best.
-      distance_lp.addRow(score_row, static_cast<double>(best_score) - 0.5, COIN_DBL_MAX);
+      distance_lp.addRow(score_row(formulation), static_cast<double>(best_score) - 0.5, COIN_DBL_MAX);
       in_distance_phase = true;
       proven_score = best_score;
       setup.start = &best;

@@ -153,16 +153,8 @@ Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vect
   for (int t = 1; t <= f.num_targets(); ++t) {
     candidate[static_cast<std::size_t>(t)] = !shortcuts || profit[static_cast<std::size_t>(t)] > kZeroProfit;
   }
-  const CompletionBound still_to_collect(f, profit, candidate);
-  const WalkBound walk(f, profit);
-  const auto prospect_after = [&](int node, Distance length) {
-    const Distance left = f.range_limit - length;
-    return std::min(still_to_collect(left), walk(node, left));
-  };
-  std::vector<Distance> closing(static_cast<std::size_t>(end + 1), kInfinity);
-  for (int arc : f.arcs_in[static_cast<std::size_t>(end)]) {
-    closing[static_cast<std::size_t>(f.arcs[static_cast<std::size_t>(arc)].tail)] = f.arcs[static_cast<std::size_t>(arc)].length;
-  }
+  const ProspectBound prospect_after(f, profit, candidate);
+  const std::vector<Distance> closing = closing_lengths(f);
 
   std::vector<Label> labels;
   std::vector<char> dead;
@@ -321,13 +313,13 @@ class Master {
   double fleet_dual() const { return std::max(0.0, -lp_.getRowPrice()[targets_]); }
   int columns() const { return static_cast<int>(routes_.size()); }
   // Drops every column that visits a target twice: after the ng-sets grew, pricing regenerates
-  // those that are still ng-routes. Returns how many went.
-  int drop_non_elementary() {
+  // those that are still ng-routes.
+  void drop_non_elementary() {
     std::vector<int> doomed;
     for (std::size_t c = 0; c < routes_.size(); ++c) {
       if (!is_elementary(routes_[c])) doomed.push_back(static_cast<int>(c));
     }
-    if (doomed.empty()) return 0;
+    if (doomed.empty()) return;
     lp_.deleteCols(static_cast<int>(doomed.size()), doomed.data());
     for (auto it = doomed.rbegin(); it != doomed.rend(); ++it) {
       std::vector<int> key = routes_[static_cast<std::size_t>(*it)];
@@ -335,7 +327,6 @@ class Master {
       keys_.erase(key);
       routes_.erase(routes_.begin() + *it);
     }
-    return static_cast<int>(doomed.size());
   }
   // Routes the LP solution uses.
   std::vector<const std::vector<int>*> used_routes() const {
@@ -407,7 +398,8 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
   for (const auto& route : start_routes) master.add(route);
   Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
   const bool shortcuts = shortcuts_hold(f);
-  std::vector<double> profit(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+  std::vector<double> duals(static_cast<std::size_t>(f.end_node() + 1), 0.0);  // π, 0 at the depots
+  std::vector<double> profit = duals;                                           // p − π
 
   while (!deadline.expired()) {
     if (!master.solve()) {
@@ -417,9 +409,9 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
     result.lp_value = master.value();
     double dual_total = 0.0;
     for (int t = 1; t <= targets; ++t) {
-      const double pi = master.target_dual(t);
-      profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) - pi;
-      dual_total += pi;
+      duals[static_cast<std::size_t>(t)] = master.target_dual(t);
+      profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) - duals[static_cast<std::size_t>(t)];
+      dual_total += duals[static_cast<std::size_t>(t)];
     }
     const double mu = master.fleet_dual();
     // A quick heuristic round first; the exact one only when it finds nothing.
@@ -448,8 +440,7 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
     const double lagrangian = dual_total + static_cast<double>(f.uavs) * raised_mu;
     if (lagrangian < result.bound) {
       result.bound = lagrangian;
-      result.target_duals.assign(profit.size(), 0.0);
-      for (int t = 1; t <= targets; ++t) result.target_duals[static_cast<std::size_t>(t)] = master.target_dual(t);
+      result.target_duals = duals;
       result.fleet_dual = raised_mu;
     }
     if (result.bound < options.stop_below) {

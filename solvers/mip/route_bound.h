@@ -38,8 +38,8 @@ struct RouteBound {
   // Upper bound on the score of any solution; +infinity until a pricing round has finished.
   double bound = std::numeric_limits<double>::infinity();
   bool converged = false;   // the master LP is optimal over all ng-routes
-  bool reached_stop_below = false;  // stopped early: bound < options.stop_below
   bool elementary = false;  // ... and its solution uses elementary routes only
+  bool reached_stop_below = false;  // stopped early: bound < options.stop_below
   double lp_value = 0.0;    // last master LP value
   int rounds = 0;           // exact pricing rounds
   int heuristic_rounds = 0;

@@ -11,9 +11,10 @@
 // CbcModel.hpp first: the other CBC headers rely on its declarations.
 #include <CbcModel.hpp>
 
-#include <CoinPackedMatrix.hpp>
+#include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
 
+#include "solvers/lp_rows.h"
 #include "solvers/mip/completion_bound.h"
 
 namespace uavcover::mip {
@@ -87,15 +88,10 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
   for (int t = 1; t <= targets; ++t) {
     profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) - bound.target_duals[static_cast<std::size_t>(t)];
   }
-  const CompletionBound still_to_collect(f, profit, std::vector<char>(static_cast<std::size_t>(end + 1), 1));
-  std::vector<Distance> closing(static_cast<std::size_t>(end + 1), std::numeric_limits<Distance>::infinity());
-  for (int arc : f.arcs_in[static_cast<std::size_t>(end)]) {
-    closing[static_cast<std::size_t>(f.arcs[static_cast<std::size_t>(arc)].tail)] = f.arcs[static_cast<std::size_t>(arc)].length;
-  }
-  const WalkBound walk(f, profit);
+  const ProspectBound prospect_after(f, profit, std::vector<char>(static_cast<std::size_t>(end + 1), 1));
+  const std::vector<Distance> closing = closing_lengths(f);
   const auto hopeless = [&](double collected, int node, Distance length) {
-    const Distance left = f.range_limit - length;
-    return collected + std::min(still_to_collect(left), walk(node, left)) - mu < result.threshold;
+    return collected + prospect_after(node, length) - mu < result.threshold;
   };
 
   // Level by level (a level = paths through the same number of targets): within a level only the
@@ -151,43 +147,30 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
     return finish("");
   }
   const bool by_distance = goal == PackingGoal::least_distance;
-  const int rows = targets + 1 + (by_distance ? 1 : 0);
-  // Column-major arrays, and the matrix built once: appending columns one by one reallocates the
-  // whole matrix each time (quadratic: minutes at 100 000 routes).
-  std::vector<CoinBigIndex> starts{0};
-  std::vector<int> row_of;
-  std::vector<double> entry;
+  std::vector<CoinPackedVector> target_rows(static_cast<std::size_t>(targets));
+  CoinPackedVector fleet_row;
+  CoinPackedVector score_row;
   std::vector<double> cost;
-  for (const auto& [visited, last, length] : columns) {
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const auto& [visited, last, length] = columns[c];
     double score = 0.0;
     for (int t = 1; t <= targets; ++t) {
       if ((visited & bit(t)) == 0) continue;
-      row_of.push_back(t - 1);
-      entry.push_back(1.0);
+      target_rows[static_cast<std::size_t>(t - 1)].insert(static_cast<int>(c), 1.0);
       score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
     }
-    row_of.push_back(targets);
-    entry.push_back(1.0);
-    if (by_distance) {
-      row_of.push_back(targets + 1);
-      entry.push_back(score);
-    }
-    starts.push_back(static_cast<CoinBigIndex>(entry.size()));
+    fleet_row.insert(static_cast<int>(c), 1.0);
+    score_row.insert(static_cast<int>(c), score);
     cost.push_back(by_distance ? length : -score);
   }
-  const CoinPackedMatrix matrix(true, rows, static_cast<int>(columns.size()), static_cast<CoinBigIndex>(entry.size()),
-                                entry.data(), row_of.data(), starts.data(), nullptr);
-  std::vector<double> row_upper(static_cast<std::size_t>(targets), 1.0);
-  row_upper.push_back(static_cast<double>(f.uavs));
-  std::vector<double> row_lower(row_upper.size(), -COIN_DBL_MAX);
-  if (by_distance) {
-    row_lower.push_back(static_cast<double>(target) - 0.5);
-    row_upper.push_back(COIN_DBL_MAX);
-  }
+  LpRows rows;
+  for (const CoinPackedVector& row : target_rows) rows.add(row, -COIN_DBL_MAX, 1.0);
+  rows.add(fleet_row, -COIN_DBL_MAX, static_cast<double>(f.uavs));
+  if (by_distance) rows.add(score_row, static_cast<double>(target) - 0.5, COIN_DBL_MAX);
   const std::vector<double> column_lower(columns.size(), 0.0);
   const std::vector<double> column_upper(columns.size(), 1.0);
   OsiClpSolverInterface lp;
-  lp.loadProblem(matrix, column_lower.data(), column_upper.data(), cost.data(), row_lower.data(), row_upper.data());
+  rows.load_into(lp, static_cast<int>(columns.size()), column_lower.data(), column_upper.data(), cost.data());
   for (int c = 0; c < static_cast<int>(columns.size()); ++c) lp.setInteger(c);
   lp.messageHandler()->setLogLevel(0);
   CbcModel model(lp);

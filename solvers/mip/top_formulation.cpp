@@ -25,6 +25,15 @@ DistanceMatrix shortest_paths(const Instance& instance) {
   return paths;
 }
 
+// Per instance node, its local number (-1: not in the formulation; the depots are left out).
+std::vector<int> local_numbers(const TopFormulation& formulation, const Instance& instance) {
+  std::vector<int> local_of(static_cast<std::size_t>(instance.num_nodes()), -1);
+  for (int local = 1; local <= formulation.num_targets(); ++local) {
+    local_of[static_cast<std::size_t>(formulation.node_of[static_cast<std::size_t>(local)])] = local;
+  }
+  return local_of;
+}
+
 }  // namespace
 
 Distance TopFormulation::flow_lower(int arc) const {
@@ -128,10 +137,7 @@ TopFormulation build_formulation(const Instance& instance) {
 bool encode_solution(const TopFormulation& formulation, const Instance& instance,
                      const Solution& solution, std::vector<double>& values) {
   values.assign(static_cast<std::size_t>(formulation.num_columns()), 0.0);
-  std::vector<int> local_of(static_cast<std::size_t>(instance.num_nodes()), -1);
-  for (int local = 1; local <= formulation.num_targets(); ++local) {
-    local_of[static_cast<std::size_t>(formulation.node_of[static_cast<std::size_t>(local)])] = local;
-  }
+  const std::vector<int> local_of = local_numbers(formulation, instance);
   const auto find_arc = [&](int tail, int head) {
     for (int arc : formulation.arcs_out[static_cast<std::size_t>(tail)]) {
       if (formulation.arcs[static_cast<std::size_t>(arc)].head == head) return arc;
@@ -170,6 +176,32 @@ bool encode_solution(const TopFormulation& formulation, const Instance& instance
     }
   }
   return true;
+}
+
+std::vector<std::vector<int>> local_routes(const TopFormulation& formulation, const Instance& instance,
+                                           const Solution& solution) {
+  const std::vector<int> local_of = local_numbers(formulation, instance);
+  std::vector<std::vector<int>> routes;
+  for (const Route& route : solution.routes) {
+    std::vector<int> local;
+    for (NodeIndex node : route.targets) {
+      if (instance.is_target(node) && local_of[static_cast<std::size_t>(node)] > 0) {
+        local.push_back(local_of[static_cast<std::size_t>(node)]);
+      }
+    }
+    if (!local.empty()) routes.push_back(std::move(local));
+  }
+  return routes;
+}
+
+Solution global_routes(const TopFormulation& formulation, const std::vector<std::vector<int>>& routes) {
+  Solution solution;
+  for (const auto& local : routes) {
+    Route route;
+    for (int t : local) route.targets.push_back(formulation.node_of[static_cast<std::size_t>(t)]);
+    solution.routes.push_back(std::move(route));
+  }
+  return solution;
 }
 
 Solution decode_solution(const TopFormulation& formulation, const double* values) {

@@ -58,6 +58,12 @@ TopFormulation build_formulation(const Instance& instance);
 bool encode_solution(const TopFormulation& formulation, const Instance& instance,
                      const Solution& solution, std::vector<double>& values);
 
+// A solution's routes in local numbering (targets the formulation does not have are left out, and
+// so are routes left empty), and back.
+std::vector<std::vector<int>> local_routes(const TopFormulation& formulation, const Instance& instance,
+                                           const Solution& solution);
+Solution global_routes(const TopFormulation& formulation, const std::vector<std::vector<int>>& routes);
+
 // Routes start -> ... -> end along the arcs set to 1 (> 0.5). Targets on cycles that do not start
 // at the depot are not part of any route and are left out.
 Solution decode_solution(const TopFormulation& formulation, const double* values);

@@ -4,11 +4,11 @@
 #include <cmath>
 
 #include <CbcModel.hpp>
-#include <CoinPackedMatrix.hpp>
 #include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
 
 #include "models/solution.h"
+#include "solvers/lp_rows.h"
 
 namespace uavcover::mmas_ls {
 
@@ -85,15 +85,10 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
     if (z >= 0) cost[static_cast<std::size_t>(z)] = -static_cast<double>(instance.score(t));
   }
 
-  CoinPackedMatrix matrix(false, 0, 0);
-  matrix.setDimensions(0, columns);
-  std::vector<double> row_lower;
-  std::vector<double> row_upper;
+  LpRows rows;
   CoinPackedVector fleet;
   for (std::size_t r = 0; r < routes_.size(); ++r) fleet.insert(static_cast<int>(r), 1.0);
-  matrix.appendRow(fleet);
-  row_lower.push_back(-COIN_DBL_MAX);
-  row_upper.push_back(static_cast<double>(instance.uavs()));
+  rows.add(fleet, -COIN_DBL_MAX, static_cast<double>(instance.uavs()));
   // z_t <= number of chosen routes serving t.
   std::vector<CoinPackedVector> coverage(static_cast<std::size_t>(instance.num_nodes()));
   for (std::size_t r = 0; r < routes_.size(); ++r) {
@@ -104,13 +99,11 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
     if (z < 0) continue;
     CoinPackedVector& row = coverage[static_cast<std::size_t>(t)];
     row.insert(z, 1.0);
-    matrix.appendRow(row);
-    row_lower.push_back(-COIN_DBL_MAX);
-    row_upper.push_back(0.0);
+    rows.add(row, -COIN_DBL_MAX, 0.0);
   }
   OsiClpSolverInterface lp;
   lp.messageHandler()->setLogLevel(0);
-  lp.loadProblem(matrix, lower.data(), upper.data(), cost.data(), row_lower.data(), row_upper.data());
+  rows.load_into(lp, columns, lower.data(), upper.data(), cost.data());
   for (std::size_t r = 0; r < routes_.size(); ++r) lp.setInteger(static_cast<int>(r));
 
   // The incumbent as CBC's first solution, so that the tree is pruned from the start.

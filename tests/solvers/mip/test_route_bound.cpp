@@ -130,16 +130,7 @@ TEST(RouteBound, StartRoutesJoinTheMaster) {
   Rng dp_rng(context.seed);
   context.rng = &dp_rng;
   const Solution best = make_exact_dp_solver({})->solve(instance, context).solution;
-  std::vector<std::vector<int>> routes;
-  for (const Route& route : best.routes) {
-    std::vector<int> local;
-    for (NodeIndex node : route.targets) {
-      for (int l = 1; l <= formulation.num_targets(); ++l) {
-        if (formulation.node_of[static_cast<std::size_t>(l)] == node) local.push_back(l);
-      }
-    }
-    routes.push_back(local);
-  }
+  const std::vector<std::vector<int>> routes = mip::local_routes(formulation, instance, best);
   ASSERT_FALSE(routes.empty());
   const RouteBound plain = mip::compute_route_bound(formulation, {}, {}, Deadline());
   const RouteBound seeded = mip::compute_route_bound(formulation, routes, {}, Deadline());
@@ -150,11 +141,7 @@ TEST(RouteBound, StartRoutesJoinTheMaster) {
 Score validated_score(const Instance& instance, const mip::TopFormulation& formulation,
                       const std::vector<std::vector<int>>& routes) {
   ClaimedSolution claimed;
-  for (const auto& local : routes) {
-    std::vector<NodeIndex> route;
-    for (int t : local) route.push_back(formulation.node_of[static_cast<std::size_t>(t)]);
-    claimed.routes.push_back(route);
-  }
+  for (const Route& route : mip::global_routes(formulation, routes).routes) claimed.routes.push_back(route.targets);
   const ValidationReport report = validate_solution(instance, claimed);
   EXPECT_TRUE(report.ok()) << report.summary();
   return report.score;
