@@ -64,16 +64,22 @@ class CompletionBound {
 };
 
 
-// A second, usually much tighter, bound: the best reduced profit over *all* walks from a node to
-// the end depot within the length left, elementary or not, by dynamic programming over the length
-// in B buckets of width Δ. Arc lengths are rounded down to whole buckets and the length left too,
-// so every real completion fits its rounded budget and the value is an upper bound. A walk may
-// revisit targets, so it relaxes the routes. Arcs shorter than Δ would give free cycles: Δ is the
-// shortest arc between targets (at least FR / max_buckets), and a zero-bucket cycle that keeps
-// gaining switches the bound off (infinite) rather than loop.
+// Which way a partial path grows: from the start depot (it still has to reach the end) or back
+// from the end depot (it still has to be reached from the start).
+enum class PathSide { from_start, to_end };
+
+// A second, usually much tighter, bound: the best reduced profit over *all* walks between a node
+// and the depot the path still has to reach, within the length left, elementary or not, by
+// dynamic programming over the length in B buckets of width Δ. Arc lengths are rounded down to
+// whole buckets and the length left too, so every real completion fits its rounded budget and the
+// value is an upper bound. A walk may revisit targets, so it relaxes the routes. Arcs shorter than
+// Δ would give free cycles: Δ is the shortest arc between targets (at least FR / max_buckets), and
+// a zero-bucket cycle that keeps gaining switches the bound off (infinite) rather than loop.
 class WalkBound {
  public:
-  WalkBound(const TopFormulation& f, const std::vector<double>& profit, int max_buckets = 2048) : end_(f.end_node()) {
+  WalkBound(const TopFormulation& f, const std::vector<double>& profit, PathSide side = PathSide::from_start,
+            int max_buckets = 2048)
+      : nodes_(f.end_node() + 1) {
     Distance shortest = std::numeric_limits<Distance>::infinity();
     for (const Arc& arc : f.arcs) {
       if (f.is_target(arc.tail) && f.is_target(arc.head) && arc.length > 0.0) shortest = std::min(shortest, arc.length);
@@ -81,27 +87,32 @@ class WalkBound {
     const Distance range = f.range_limit;
     width_ = std::isfinite(shortest) ? std::max(shortest, range / max_buckets) : std::max(range, 1e-9);
     buckets_ = static_cast<int>(std::floor(range / width_)) + 1;
-    const auto nodes = static_cast<std::size_t>(end_ + 1);
     constexpr double kNone = -std::numeric_limits<double>::infinity();
-    best_.assign(nodes * static_cast<std::size_t>(buckets_), kNone);
+    best_.assign(static_cast<std::size_t>(nodes_) * static_cast<std::size_t>(buckets_), kNone);
     std::vector<int> rounded(f.arcs.size());
     for (std::size_t a = 0; a < f.arcs.size(); ++a) rounded[a] = static_cast<int>(std::floor(f.arcs[a].length / width_));
+    // The walk continues from v over its arcs out (towards the end) or in (back to the start).
+    const bool forward = side == PathSide::from_start;
+    const int goal = forward ? f.end_node() : 0;
+    const auto& arcs_on = forward ? f.arcs_out : f.arcs_in;
     for (int b = 0; b < buckets_; ++b) {
       // Within a bucket, zero-length arcs chain: relax until nothing changes (a gaining cycle of
       // them would never stop, so after `nodes` passes the bound gives up).
-      for (std::size_t pass = 0;; ++pass) {
+      for (int pass = 0;; ++pass) {
         bool changed = false;
-        for (int v = 0; v < end_; ++v) {
+        for (int v = 0; v < nodes_; ++v) {
+          if (v == goal) continue;
           double value = kNone;
-          for (int a : f.arcs_out[static_cast<std::size_t>(v)]) {
+          for (int a : arcs_on[static_cast<std::size_t>(v)]) {
             const int left = b - rounded[static_cast<std::size_t>(a)];
             if (left < 0) continue;
-            const int head = f.arcs[static_cast<std::size_t>(a)].head;
-            if (head == end_) {
+            const Arc& arc = f.arcs[static_cast<std::size_t>(a)];
+            const int next = forward ? arc.head : arc.tail;
+            if (next == goal) {
               value = std::max(value, 0.0);
             } else {
-              const double rest = at(head, left);
-              if (rest > kNone) value = std::max(value, profit[static_cast<std::size_t>(head)] + rest);
+              const double rest = at(next, left);
+              if (rest > kNone) value = std::max(value, profit[static_cast<std::size_t>(next)] + rest);
             }
           }
           double& slot = best_[static_cast<std::size_t>(v) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b)];
@@ -111,7 +122,7 @@ class WalkBound {
           }
         }
         if (!changed) break;
-        if (pass > nodes) {
+        if (pass > nodes_) {
           usable_ = false;
           return;
         }
@@ -119,8 +130,9 @@ class WalkBound {
     }
   }
 
-  // Upper bound on the reduced profit still to collect after `node` with `left` length to fly
-  // (-infinity: the end cannot be reached; +infinity when the bound is switched off).
+  // Upper bound on the reduced profit still to collect beyond `node` (its own profit excluded)
+  // with `left` length to fly (-infinity: the depot cannot be reached; +infinity when the bound
+  // is switched off).
   double operator()(int node, Distance left) const {
     if (!usable_) return std::numeric_limits<double>::infinity();
     if (left < 0.0) return -std::numeric_limits<double>::infinity();
@@ -133,18 +145,20 @@ class WalkBound {
     return best_[static_cast<std::size_t>(node) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b)];
   }
 
-  int end_;
+  int nodes_;
   Distance width_ = 1.0;
   int buckets_ = 1;
   bool usable_ = true;
   std::vector<double> best_;
 };
 
-// The smaller of the two bounds above, for a path at `node` that has flown `flown`.
+// The smaller of the two bounds above, for a path at `node` that has flown `flown` (from the start
+// depot, or to the end depot for a path growing backwards).
 class ProspectBound {
  public:
-  ProspectBound(const TopFormulation& f, const std::vector<double>& profit, const std::vector<char>& candidate)
-      : range_limit_(f.range_limit), knapsack_(f, profit, candidate), walk_(f, profit) {}
+  ProspectBound(const TopFormulation& f, const std::vector<double>& profit, const std::vector<char>& candidate,
+                PathSide side = PathSide::from_start)
+      : range_limit_(f.range_limit), knapsack_(f, profit, candidate), walk_(f, profit, side) {}
   double operator()(int node, Distance flown) const {
     const Distance left = range_limit_ - flown;
     return std::min(knapsack_(left), walk_(node, left));

@@ -81,16 +81,19 @@ class Neighbourhoods {
   }
 
   // The memory on arriving at `to` from `from`: `to` itself, and what `from` remembered of N(to).
-  Memory extend(int from, Memory memory, int to) const {
-    Memory next = Memory{1} << position(to, to);
+  Memory extend(int from, Memory memory, int to) const { return (Memory{1} << position(to, to)) | translate(from, memory, to); }
+
+  // The targets of `memory` (bits over N(from)) that are in N(to), as bits over N(to).
+  Memory translate(int from, Memory memory, int to) const {
+    Memory kept = 0;
     const auto& list = members_[static_cast<std::size_t>(from)];
     while (memory != 0) {
       const int bit = std::countr_zero(memory);
       memory &= memory - 1;
-      const int kept = position(to, list[static_cast<std::size_t>(bit)]);
-      if (kept >= 0) next |= Memory{1} << kept;
+      const int at = position(to, list[static_cast<std::size_t>(bit)]);
+      if (at >= 0) kept |= Memory{1} << at;
     }
-    return next;
+    return kept;
   }
 
  private:
@@ -137,27 +140,76 @@ bool shortcuts_hold(const TopFormulation& f) {
   return true;
 }
 
-// The ng-routes of largest reduced profit Σ (p_i - π_i) - μ: a forward labelling over the arcs,
-// labels taken shortest first, a label dropped when another at its node is no longer, collects no
-// less and remembers a subset of what it remembers.
-// With `labels_per_node` > 0 it is a heuristic: a node keeps at most that many labels (those that
-// collected most), which finds improving routes fast while the duals are still far off; such a
-// round is never complete.
-Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit,
-              double mu, bool shortcuts, int labels_per_node, const RouteBoundOptions& options,
-              const Deadline& deadline) {
-  Pricing result;
-  bool truncated = false;
-  const int end = f.end_node();
-  std::vector<char> candidate(static_cast<std::size_t>(end + 1), 0);
-  for (int t = 1; t <= f.num_targets(); ++t) {
-    candidate[static_cast<std::size_t>(t)] = !shortcuts || profit[static_cast<std::size_t>(t)] > kZeroProfit;
+// The best routes found so far: their reduced profits and how to rebuild them (a label grown
+// from the start, and unless -1 one grown back from the end that it joins). Up to `capacity` of
+// them are kept; the best one's value is exact when the labelling completes.
+class ImprovingRoutes {
+ public:
+  explicit ImprovingRoutes(int capacity) : capacity_(static_cast<std::size_t>(std::max(1, capacity))) {}
+  void offer(double value, int from_start, int to_end) {
+    best_ = std::max(best_, value);
+    if (value <= kImprovingProfit) return;
+    if (kept_.size() == capacity_) {
+      if (value <= kept_.front().value) return;
+      std::pop_heap(kept_.begin(), kept_.end(), Worse{});
+      kept_.pop_back();
+    }
+    kept_.push_back(Found{value, from_start, to_end});
+    std::push_heap(kept_.begin(), kept_.end(), Worse{});
   }
-  const ProspectBound prospect_after(f, profit, candidate);
+  double best() const { return best_; }
+  // Below this a route neither improves nor enters the kept ones.
+  double cutoff() const { return kept_.size() == capacity_ ? kept_.front().value : kImprovingProfit; }
+  struct Found {
+    double value;
+    int from_start;
+    int to_end;
+  };
+  std::vector<Found> best_first() const {
+    std::vector<Found> sorted = kept_;
+    std::sort(sorted.begin(), sorted.end(), [](const Found& x, const Found& y) { return x.value > y.value; });
+    return sorted;
+  }
+
+ private:
+  struct Worse {
+    bool operator()(const Found& x, const Found& y) const { return x.value > y.value; }
+  };
+  std::size_t capacity_;
+  std::vector<Found> kept_;  // a min-heap on value
+  double best_ = -kInfinity;
+};
+
+// The labels of a labelling over ng-paths from one depot: forward from the start (a label's node
+// is its last target) or backward from the end (its first target; `memory` then remembers the
+// targets visited after it).
+struct Labelling {
+  std::vector<Label> labels;
+  std::vector<char> dead;  // dominated after it was created
+  bool stopped = false;    // label limit or deadline
+  bool truncated = false;  // a heuristic labelling dropped undominated labels
+};
+
+// Labels grown shortest first, none longer than `max_length`; a label is dropped when another at
+// its node is no longer, collects no less and remembers a subset of what it remembers, and when
+// even its prospect cannot beat what `found` already holds. Forward labels closed into routes are
+// offered to `found`.
+// With `labels_per_node` > 0 it is a heuristic: a node keeps at most that many labels (those that
+// collected most), which finds improving routes fast while the duals are still far off.
+Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit, double mu,
+                      const std::vector<char>& candidate, PathSide side, Distance max_length, int labels_per_node,
+                      long long label_limit, const Deadline& deadline, ImprovingRoutes& found) {
+  const bool forward = side == PathSide::from_start;
+  const int end = f.end_node();
+  const int depot = forward ? 0 : end;
+  const int other_depot = forward ? end : 0;
+  const auto& arcs_on = forward ? f.arcs_out : f.arcs_in;
+  const auto& to_other_depot = forward ? f.to_end : f.from_start;
+  const ProspectBound prospect(f, profit, candidate, side);
   const std::vector<Distance> closing = closing_lengths(f);
 
-  std::vector<Label> labels;
-  std::vector<char> dead;
+  Labelling result;
+  std::vector<Label>& labels = result.labels;
   // The undominated labels at each node, with the fields dominance compares stored inline: the
   // scans over them are the hot loop of the whole bound.
   struct Live {
@@ -169,41 +221,36 @@ Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vect
   std::vector<std::vector<Live>> live(static_cast<std::size_t>(end + 1));
   using Entry = std::pair<Distance, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  labels.push_back(Label{});
-  dead.push_back(0);
+  labels.push_back(Label{depot, -1, 0.0, 0.0, 0});
+  result.dead.push_back(0);
   queue.emplace(0.0, 0);
-  std::vector<std::pair<double, int>> improving;  // (reduced profit, label closed by the route)
 
   while (!queue.empty()) {
-    if (static_cast<long long>(labels.size()) > options.label_limit) {
-      result.labels = static_cast<long long>(labels.size());
+    if (static_cast<long long>(labels.size()) > label_limit) {
+      result.stopped = true;
       return result;
     }
     const int index = queue.top().second;
     queue.pop();
-    if (dead[static_cast<std::size_t>(index)]) continue;
+    if (result.dead[static_cast<std::size_t>(index)]) continue;
     const Label label = labels[static_cast<std::size_t>(index)];
-    if (label.node != 0) {
-      if (label.length + closing[static_cast<std::size_t>(label.node)] <= f.range_limit) {
-        const double value = label.profit - mu;
-        result.best = std::max(result.best, value);
-        if (value > kImprovingProfit) improving.emplace_back(value, index);
-      }
+    if (forward && label.node != depot && label.length + closing[static_cast<std::size_t>(label.node)] <= f.range_limit) {
+      found.offer(label.profit - mu, index, -1);
     }
     // Nothing beyond this label can beat the best route so far (nor be improving).
-    const double prospect = label.profit + prospect_after(label.node, label.length) - mu;
-    if (prospect <= std::max(result.best, kImprovingProfit)) continue;
-    for (int arc_index : f.arcs_out[static_cast<std::size_t>(label.node)]) {
+    const double prospect_here = label.profit + prospect(label.node, label.length) - mu;
+    if (prospect_here <= std::max(found.best(), kImprovingProfit)) continue;
+    for (int arc_index : arcs_on[static_cast<std::size_t>(label.node)]) {
       const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
-      const int head = arc.head;
-      if (head == end || !candidate[static_cast<std::size_t>(head)]) continue;
-      if (ng.forbids(label.node, label.memory, head)) continue;
+      const int next = forward ? arc.head : arc.tail;
+      if (next == other_depot || !candidate[static_cast<std::size_t>(next)]) continue;
+      if (ng.forbids(label.node, label.memory, next)) continue;
       const Distance length = label.length + arc.length;
-      if (length + f.to_end[static_cast<std::size_t>(head)] > f.range_limit) continue;
-      const double collected = label.profit + profit[static_cast<std::size_t>(head)];
-      if (collected + prospect_after(head, length) - mu <= std::max(result.best, kImprovingProfit)) continue;
-      const Memory memory = ng.extend(label.node, label.memory, head);
-      auto& here = live[static_cast<std::size_t>(head)];
+      if (length > max_length || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
+      const double collected = label.profit + profit[static_cast<std::size_t>(next)];
+      if (collected + prospect(next, length) - mu <= std::max(found.best(), kImprovingProfit)) continue;
+      const Memory memory = ng.extend(label.node, label.memory, next);
+      auto& here = live[static_cast<std::size_t>(next)];
       bool dominated = false;
       for (const Live& o : here) {
         if (o.length <= length && o.profit >= collected && (o.memory & ~memory) == 0) {
@@ -215,7 +262,7 @@ Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vect
       for (std::size_t k = 0; k < here.size();) {
         const Live& o = here[k];
         if (length <= o.length && collected >= o.profit && (memory & ~o.memory) == 0) {
-          dead[static_cast<std::size_t>(o.index)] = 1;
+          result.dead[static_cast<std::size_t>(o.index)] = 1;
           here[k] = here.back();
           here.pop_back();
         } else {
@@ -223,35 +270,112 @@ Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vect
         }
       }
       if (labels_per_node > 0 && static_cast<int>(here.size()) >= labels_per_node) {
-        truncated = true;
+        result.truncated = true;
         const auto poorest = std::min_element(here.begin(), here.end(),
-                                              [](const Live& a, const Live& b) { return a.profit < b.profit; });
+                                              [](const Live& x, const Live& y) { return x.profit < y.profit; });
         if (poorest->profit >= collected) continue;
-        dead[static_cast<std::size_t>(poorest->index)] = 1;
+        result.dead[static_cast<std::size_t>(poorest->index)] = 1;
         *poorest = here.back();
         here.pop_back();
       }
       const int added = static_cast<int>(labels.size());
-      labels.push_back(Label{head, index, length, collected, memory});
-      dead.push_back(0);
+      labels.push_back(Label{next, index, length, collected, memory});
+      result.dead.push_back(0);
       here.push_back(Live{length, collected, memory, added});
       queue.emplace(length, added);
       if (added % kLabelsPerCheck == 0 && deadline.expired()) {
-        result.labels = static_cast<long long>(labels.size());
+        result.stopped = true;
         return result;
       }
     }
   }
-  result.complete = !truncated;
-  result.labels = static_cast<long long>(labels.size());
-  std::sort(improving.begin(), improving.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  for (std::size_t k = 0; k < improving.size() && static_cast<int>(k) < options.columns_per_round; ++k) {
-    std::vector<int> route;
-    for (int at = improving[k].second; at > 0; at = labels[static_cast<std::size_t>(at)].parent) {
-      route.push_back(labels[static_cast<std::size_t>(at)].node);
+  return result;
+}
+
+// Joins every forward label to the backward labels across the middle of the range: a route
+// splits uniquely into its longest start path within half the range, the arc leaving it and the
+// rest (at most half the range long). The join is an ng-route when no target is remembered by
+// both halves (Baldacci, Mingozzi, Roberti 2011).
+void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, Distance half, const Labelling& starts,
+                 const Labelling& ends, const Deadline& deadline, ImprovingRoutes& found, bool& stopped) {
+  const int end = f.end_node();
+  // Per first target, the undominated backward labels by decreasing profit: a scan stops as soon
+  // as the pair can no longer improve.
+  std::vector<std::vector<int>> ends_at(static_cast<std::size_t>(end + 1));
+  for (std::size_t k = 1; k < ends.labels.size(); ++k) {
+    if (!ends.dead[k]) ends_at[static_cast<std::size_t>(ends.labels[k].node)].push_back(static_cast<int>(k));
+  }
+  for (auto& list : ends_at) {
+    std::stable_sort(list.begin(), list.end(), [&](int x, int y) {
+      return ends.labels[static_cast<std::size_t>(x)].profit > ends.labels[static_cast<std::size_t>(y)].profit;
+    });
+  }
+  long long joins = 0;
+  for (std::size_t s_index = 0; s_index < starts.labels.size(); ++s_index) {
+    if (starts.dead[s_index]) continue;
+    const Label& head = starts.labels[s_index];
+    for (const int arc_index : f.arcs_out[static_cast<std::size_t>(head.node)]) {
+      const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
+      const Distance length = head.length + arc.length;
+      // Within the first half the grown path is a start label of its own.
+      if (arc.head == end || length <= half || ng.forbids(head.node, head.memory, arc.head)) continue;
+      for (const int e_index : ends_at[static_cast<std::size_t>(arc.head)]) {
+        const Label& tail = ends.labels[static_cast<std::size_t>(e_index)];
+        const double value = head.profit + tail.profit - mu;
+        if (value <= found.cutoff()) break;
+        if (length + tail.length > f.range_limit) continue;
+        if ((ng.translate(arc.head, tail.memory, head.node) & head.memory) != 0) continue;
+        found.offer(value, static_cast<int>(s_index), e_index);
+      }
+      if (++joins % kLabelsPerCheck == 0 && deadline.expired()) {
+        stopped = true;
+        return;
+      }
     }
-    std::reverse(route.begin(), route.end());
-    result.routes.push_back(std::move(route));
+  }
+}
+
+// The ng-routes of largest reduced profit Σ (p_i − π_i) − μ. Exact rounds label from both depots
+// up to half the range and join the halves; heuristic rounds (`labels_per_node` > 0) label forward
+// only, keeping that many labels per node, and are never complete.
+Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit,
+              double mu, bool shortcuts, int labels_per_node, const RouteBoundOptions& options,
+              const Deadline& deadline) {
+  Pricing result;
+  const int end = f.end_node();
+  std::vector<char> candidate(static_cast<std::size_t>(end + 1), 0);
+  for (int t = 1; t <= f.num_targets(); ++t) {
+    candidate[static_cast<std::size_t>(t)] = !shortcuts || profit[static_cast<std::size_t>(t)] > kZeroProfit;
+  }
+  ImprovingRoutes found(options.columns_per_round);
+  const bool bidirectional = labels_per_node == 0 && options.bidirectional;
+  const Distance half = bidirectional ? 0.5 * f.range_limit : kInfinity;
+  const Labelling starts = grow_labels(f, ng, profit, mu, candidate, PathSide::from_start, half, labels_per_node,
+                                       options.label_limit, deadline, found);
+  result.labels = static_cast<long long>(starts.labels.size());
+  if (starts.stopped) return result;
+  Labelling ends;
+  if (bidirectional) {
+    ends = grow_labels(f, ng, profit, mu, candidate, PathSide::to_end, half, 0, options.label_limit - result.labels,
+                       deadline, found);
+    result.labels += static_cast<long long>(ends.labels.size());
+    if (ends.stopped) return result;
+    bool stopped = false;
+    join_halves(f, ng, mu, half, starts, ends, deadline, found, stopped);
+    if (stopped) return result;
+  }
+  result.complete = !starts.truncated;
+  result.best = found.best();
+  for (const auto& route : found.best_first()) {
+    std::vector<int> targets;
+    for (int at = route.from_start; at > 0; at = starts.labels[static_cast<std::size_t>(at)].parent) {
+      targets.push_back(starts.labels[static_cast<std::size_t>(at)].node);
+    }
+    std::reverse(targets.begin(), targets.end());
+    for (int at = route.to_end; at > 0; at = ends.labels[static_cast<std::size_t>(at)].parent) {
+      targets.push_back(ends.labels[static_cast<std::size_t>(at)].node);
+    }
+    result.routes.push_back(std::move(targets));
   }
   return result;
 }

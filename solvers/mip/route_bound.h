@@ -28,6 +28,9 @@ struct RouteBoundOptions {
   int max_neighbourhood = 32;      // growth cap of the ng-sets (bit width of the label memory)
   long long label_limit = 4'000'000;  // labels per pricing round; beyond it the round is abandoned
   int columns_per_round = 40;      // best routes added to the master per pricing round
+  // Exact pricing labels from both depots up to half the range and joins the halves (else
+  // forward over the whole range).
+  bool bidirectional = true;
   // Labels kept per node in the heuristic pricing tried before each exact round (0: exact only).
   int heuristic_labels_per_node = 8;
   // Stop as soon as the bound is below this: the caller needs no more (e.g. it proves its incumbent).

@@ -24,12 +24,14 @@ using TargetSet = std::uint64_t;
 constexpr int kMaxTargets = 63;
 constexpr long long kLabelsPerCheck = 4096;
 
-struct Partial {
+// A path grown from one depot: from the start (`node` is its last target) or back from the end
+// (`node` is its first target); `parent` is the path it grew from, towards its depot.
+struct HalfPath {
   int node = 0;
   int parent = -1;
   TargetSet visited = 0;
   Distance length = 0.0;
-  double profit = 0.0;  // reduced profit Σ (p_i − π_i) so far
+  double profit = 0.0;  // reduced profit Σ (p_i − π_i) of its targets
 };
 
 struct SetAndNode {
@@ -45,14 +47,81 @@ struct SetAndNodeHash {
 
 TargetSet bit(int target) { return TargetSet{1} << (target - 1); }
 
-std::vector<int> path_of(const std::vector<Partial>& partials, int last) {
+// The targets of a half path, from its depot outwards.
+std::vector<int> targets_of(const std::vector<HalfPath>& paths, int last) {
   std::vector<int> route;
-  for (int at = last; at >= 0; at = partials[static_cast<std::size_t>(at)].parent) {
-    route.push_back(partials[static_cast<std::size_t>(at)].node);
+  for (int at = last; at > 0; at = paths[static_cast<std::size_t>(at)].parent) {
+    route.push_back(paths[static_cast<std::size_t>(at)].node);
   }
   std::reverse(route.begin(), route.end());
   return route;
 }
+
+// Every elementary path from one depot at most `half` long that can still be completed into a
+// route of reduced profit >= threshold (by the prospect bound), the shortest per (target set,
+// end target); index 0 is the depot itself. Grown level by level (a level = paths through the
+// same number of targets), as the reduced profit depends on the set alone.
+struct HalfPaths {
+  std::vector<HalfPath> paths;
+  const char* stopped_by = "";  // "", "labels" or "time"
+};
+
+HalfPaths grow_half_paths(const TopFormulation& f, PathSide side, const std::vector<double>& profit, double mu,
+                          double threshold, Distance half, long long label_limit, const Deadline& deadline) {
+  const bool forward = side == PathSide::from_start;
+  const int end = f.end_node();
+  const int depot = forward ? 0 : end;
+  const int other_depot = forward ? end : 0;
+  const auto& arcs_on = forward ? f.arcs_out : f.arcs_in;
+  const auto& to_other_depot = forward ? f.to_end : f.from_start;
+  const ProspectBound prospect(f, profit, std::vector<char>(static_cast<std::size_t>(end + 1), 1), side);
+  HalfPaths result;
+  std::vector<HalfPath>& paths = result.paths;
+  paths.push_back(HalfPath{depot, -1, 0, 0.0, 0.0});
+  std::vector<int> level{0};
+  while (!level.empty()) {
+    std::unordered_map<SetAndNode, int, SetAndNodeHash> next_level;
+    for (const int index : level) {
+      const HalfPath here = paths[static_cast<std::size_t>(index)];
+      for (const int arc_index : arcs_on[static_cast<std::size_t>(here.node)]) {
+        const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
+        const int next = forward ? arc.head : arc.tail;
+        if (next == other_depot || (here.visited & bit(next)) != 0) continue;
+        const Distance length = here.length + arc.length;
+        if (length > half || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
+        const double collected = here.profit + profit[static_cast<std::size_t>(next)];
+        if (collected + prospect(next, length) - mu < threshold) continue;
+        const HalfPath grown{next, index, here.visited | bit(next), length, collected};
+        auto [it, inserted] = next_level.try_emplace(SetAndNode{grown.visited, next}, static_cast<int>(paths.size()));
+        if (inserted) {
+          paths.push_back(grown);
+          if (static_cast<long long>(paths.size()) > label_limit) {
+            result.stopped_by = "labels";
+            return result;
+          }
+          if (static_cast<long long>(paths.size()) % kLabelsPerCheck == 0 && deadline.expired()) {
+            result.stopped_by = "time";
+            return result;
+          }
+        } else if (length < paths[static_cast<std::size_t>(it->second)].length) {
+          paths[static_cast<std::size_t>(it->second)] = grown;
+        }
+      }
+    }
+    level.clear();
+    for (const auto& entry : next_level) level.push_back(entry.second);
+    std::sort(level.begin(), level.end());  // a fixed order: the map's is not
+  }
+  return result;
+}
+
+// The shortest route found per target set: a path from the start, then (unless -1) one from the
+// end, joined by an arc.
+struct Joined {
+  Distance length;
+  int from_start;
+  int to_end;
+};
 
 }  // namespace
 
@@ -63,6 +132,93 @@ nlohmann::json RoutePacking::to_json() const {
           {"labels", labels},               {"routes_enumerated", routes_enumerated},
           {"nodes", nodes},                 {"stopped_by", stopped_by},
           {"time_s", time_s}};
+}
+
+RouteEnumeration enumerate_routes(const TopFormulation& f, const std::vector<double>& target_duals, double mu,
+                                  double threshold, const EnumerationOptions& options, const Deadline& deadline) {
+  RouteEnumeration result;
+  const int targets = f.num_targets();
+  const int end = f.end_node();
+  if (targets > kMaxTargets || target_duals.size() != static_cast<std::size_t>(end + 1)) {
+    result.stopped_by = "targets";
+    return result;
+  }
+  std::vector<double> profit(static_cast<std::size_t>(end + 1), 0.0);
+  for (int t = 1; t <= targets; ++t) {
+    profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) - target_duals[static_cast<std::size_t>(t)];
+  }
+  const auto stop = [&](const char* reason) {
+    result.stopped_by = reason;
+    result.routes.clear();
+    return result;
+  };
+
+  // Bidirectional: every route splits where half its range is flown, into a path from the start
+  // at most half the range long, the arc across the middle, and a path to the end at most half
+  // long (routes that end before the middle close straight from a start path). Growing halves
+  // only keeps the number of partial paths near the square root of growing whole routes.
+  const Distance half = 0.5 * f.range_limit;
+  const HalfPaths starts = grow_half_paths(f, PathSide::from_start, profit, mu, threshold, half, options.label_limit, deadline);
+  result.labels = static_cast<long long>(starts.paths.size());
+  if (*starts.stopped_by != '\0') return stop(starts.stopped_by);
+  const HalfPaths ends = grow_half_paths(f, PathSide::to_end, profit, mu, threshold, half,
+                                         options.label_limit - result.labels, deadline);
+  result.labels += static_cast<long long>(ends.paths.size());
+  if (*ends.stopped_by != '\0') return stop(ends.stopped_by);
+  // Per first target, the paths to the end by decreasing reduced profit: a join scans them only
+  // while the sum can still reach the threshold.
+  std::vector<std::vector<int>> ends_at(static_cast<std::size_t>(end + 1));
+  for (std::size_t k = 1; k < ends.paths.size(); ++k) ends_at[static_cast<std::size_t>(ends.paths[k].node)].push_back(static_cast<int>(k));
+  for (auto& list : ends_at) {
+    std::stable_sort(list.begin(), list.end(), [&](int a, int b) {
+      return ends.paths[static_cast<std::size_t>(a)].profit > ends.paths[static_cast<std::size_t>(b)].profit;
+    });
+  }
+  std::unordered_map<TargetSet, Joined> shortest_route;
+  const auto keep = [&](TargetSet visited, Joined joined) {
+    auto [it, inserted] = shortest_route.try_emplace(visited, joined);
+    if (!inserted && joined.length < it->second.length) it->second = joined;
+    return static_cast<long long>(shortest_route.size()) <= options.route_limit;
+  };
+  long long joins = 0;
+  for (std::size_t s_index = 0; s_index < starts.paths.size(); ++s_index) {
+    const HalfPath& head = starts.paths[s_index];
+    for (const int arc_index : f.arcs_out[static_cast<std::size_t>(head.node)]) {
+      const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
+      const Distance length = head.length + arc.length;
+      if (arc.head == end) {
+        if (s_index > 0 && length <= f.range_limit && head.profit - mu >= threshold &&
+            !keep(head.visited, Joined{length, static_cast<int>(s_index), -1})) {
+          return stop("routes");
+        }
+        continue;
+      }
+      // Within the first half, the start path grown by this arc is a start path of its own.
+      if ((head.visited & bit(arc.head)) != 0 || length <= half) continue;
+      const double needed = threshold + mu - head.profit;
+      for (const int e_index : ends_at[static_cast<std::size_t>(arc.head)]) {
+        const HalfPath& tail = ends.paths[static_cast<std::size_t>(e_index)];
+        if (tail.profit < needed) break;
+        if ((tail.visited & head.visited) != 0 || length + tail.length > f.range_limit) continue;
+        if (!keep(head.visited | tail.visited, Joined{length + tail.length, static_cast<int>(s_index), e_index})) {
+          return stop("routes");
+        }
+      }
+      if (++joins % kLabelsPerCheck == 0 && deadline.expired()) return stop("time");
+    }
+  }
+  result.routes.reserve(shortest_route.size());
+  for (const auto& [visited, joined] : shortest_route) {
+    EnumeratedRoute route{visited, joined.length, targets_of(starts.paths, joined.from_start)};
+    if (joined.to_end >= 0) {
+      const std::vector<int> rest = targets_of(ends.paths, joined.to_end);
+      route.route.insert(route.route.end(), rest.rbegin(), rest.rend());
+    }
+    result.routes.push_back(std::move(route));
+  }
+  std::sort(result.routes.begin(), result.routes.end(), [](const auto& a, const auto& b) { return a.targets < b.targets; });
+  result.complete = true;
+  return result;
 }
 
 RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& bound, Score target,
@@ -77,70 +233,17 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
     return result;
   };
   const int targets = f.num_targets();
-  const int end = f.end_node();
-  if (targets > kMaxTargets || !std::isfinite(bound.bound) || bound.target_duals.size() != static_cast<std::size_t>(end + 1)) {
-    return finish("targets");
-  }
+  if (!std::isfinite(bound.bound)) return finish("targets");
   // LP noise must never drop a route that belongs to a better solution: the threshold is lowered.
   result.threshold = static_cast<double>(target) - bound.bound - 1e-6 * std::max(1.0, std::abs(bound.bound));
-  const double mu = bound.fleet_dual;
-  std::vector<double> profit(static_cast<std::size_t>(end + 1), 0.0);
-  for (int t = 1; t <= targets; ++t) {
-    profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) - bound.target_duals[static_cast<std::size_t>(t)];
-  }
-  const ProspectBound prospect_after(f, profit, std::vector<char>(static_cast<std::size_t>(end + 1), 1));
-  const std::vector<Distance> closing = closing_lengths(f);
-  const auto hopeless = [&](double collected, int node, Distance length) {
-    return collected + prospect_after(node, length) - mu < result.threshold;
-  };
-
-  // Level by level (a level = paths through the same number of targets): within a level only the
-  // shortest path per (target set, last target) is kept, since the reduced profit depends on the
-  // set alone. The start label is index 0.
-  std::vector<Partial> partials{Partial{}};
-  std::vector<int> level{0};
-  std::unordered_map<TargetSet, std::pair<Distance, int>> shortest_route;  // set -> (length, last partial)
-  while (!level.empty()) {
-    std::unordered_map<SetAndNode, int, SetAndNodeHash> next_level;
-    for (const int index : level) {
-      const Partial here = partials[static_cast<std::size_t>(index)];
-      if (here.node != 0 && here.length + closing[static_cast<std::size_t>(here.node)] <= f.range_limit &&
-          here.profit - mu >= result.threshold) {
-        const Distance length = here.length + closing[static_cast<std::size_t>(here.node)];
-        auto [it, inserted] = shortest_route.try_emplace(here.visited, length, index);
-        if (!inserted && length < it->second.first) it->second = {length, index};
-        if (static_cast<long long>(shortest_route.size()) > options.route_limit) return finish("routes");
-      }
-      for (const int arc_index : f.arcs_out[static_cast<std::size_t>(here.node)]) {
-        const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
-        if (arc.head == end || (here.visited & bit(arc.head)) != 0) continue;
-        const Distance length = here.length + arc.length;
-        if (length + f.to_end[static_cast<std::size_t>(arc.head)] > f.range_limit) continue;
-        const double collected = here.profit + profit[static_cast<std::size_t>(arc.head)];
-        if (hopeless(collected, arc.head, length)) continue;
-        const Partial next{arc.head, index, here.visited | bit(arc.head), length, collected};
-        auto [it, inserted] = next_level.try_emplace(SetAndNode{next.visited, next.node}, static_cast<int>(partials.size()));
-        if (inserted) {
-          partials.push_back(next);
-          if (static_cast<long long>(partials.size()) > options.label_limit) return finish("labels");
-          if (static_cast<long long>(partials.size()) % kLabelsPerCheck == 0 && deadline.expired()) return finish("time");
-        } else if (length < partials[static_cast<std::size_t>(it->second)].length) {
-          partials[static_cast<std::size_t>(it->second)] = next;
-        }
-      }
-    }
-    level.clear();
-    for (const auto& entry : next_level) level.push_back(entry.second);
-    std::sort(level.begin(), level.end());  // a fixed order: the map's is not
-  }
-  result.labels = static_cast<long long>(partials.size());
-  result.routes_enumerated = static_cast<long long>(shortest_route.size());
+  const RouteEnumeration enumeration = enumerate_routes(f, bound.target_duals, bound.fleet_dual, result.threshold, options, deadline);
+  result.labels = enumeration.labels;
+  if (!enumeration.complete) return finish(enumeration.stopped_by);
+  result.routes_enumerated = static_cast<long long>(enumeration.routes.size());
+  const std::vector<EnumeratedRoute>& columns = enumeration.routes;
 
   // The set packing over the enumerated routes. Clp minimises: the cost is −score, or the length
   // with one more row, score >= target − 0.5 (scores are integers).
-  std::vector<std::tuple<TargetSet, int, Distance>> columns;
-  for (const auto& [visited, entry] : shortest_route) columns.emplace_back(visited, entry.second, entry.first);
-  std::sort(columns.begin(), columns.end());
   if (columns.empty()) {
     result.complete = true;
     result.found = target <= 0;
@@ -152,7 +255,8 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
   CoinPackedVector score_row;
   std::vector<double> cost;
   for (std::size_t c = 0; c < columns.size(); ++c) {
-    const auto& [visited, last, length] = columns[c];
+    const TargetSet visited = columns[c].targets;
+    const Distance length = columns[c].length;
     double score = 0.0;
     for (int t = 1; t <= targets; ++t) {
       if ((visited & bit(t)) == 0) continue;
@@ -195,9 +299,8 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
   if (values != nullptr) {
     for (std::size_t c = 0; c < columns.size(); ++c) {
       if (values[c] <= 0.5) continue;
-      result.routes.push_back(path_of(partials, std::get<1>(columns[c])));
-      result.routes.back().erase(result.routes.back().begin());  // the start depot
-      result.total_distance += std::get<2>(columns[c]);
+      result.routes.push_back(columns[c].route);
+      result.total_distance += columns[c].length;
       for (int t : result.routes.back()) result.best_score += f.score[static_cast<std::size_t>(t)];
     }
   }

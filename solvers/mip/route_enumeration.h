@@ -6,6 +6,7 @@
 // so each of its routes has reduced profit >= T − D. When D − T is small those routes are few:
 // enumerate every elementary one (the shortest per target set), and solve the set packing over
 // them exactly (CBC). A packing optimum below T proves that no solution reaches T.
+#include <cstdint>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,6 +27,26 @@ struct EnumerationOptions {
   long long label_limit = 3'000'000;  // partial paths; beyond it the enumeration gives up
   long long route_limit = 200'000;    // target sets closed into routes; beyond it, gives up
 };
+
+// Every elementary route whose reduced profit Σ_{i∈r} (p_i − π_i) − μ is at least `threshold`, the
+// shortest per target set, in increasing order of target set (bit t−1 = local target t).
+struct EnumeratedRoute {
+  std::uint64_t targets = 0;
+  Distance length = 0.0;
+  std::vector<int> route;  // local numbering, depots excluded
+};
+
+struct RouteEnumeration {
+  bool complete = false;        // every such route is listed
+  const char* stopped_by = "";  // why not: "targets", "labels", "routes", "time"
+  std::vector<EnumeratedRoute> routes;
+  long long labels = 0;         // partial paths grown from both depots
+};
+
+// `target_duals` is π per local node (depots ignored), `fleet_dual` is μ. Needs at most 63 targets.
+RouteEnumeration enumerate_routes(const TopFormulation& formulation, const std::vector<double>& target_duals,
+                                  double fleet_dual, double threshold, const EnumerationOptions& options,
+                                  const Deadline& deadline);
 
 struct RoutePacking {
   // Every route at or above the threshold was enumerated and the packing solved to optimality:

@@ -1,9 +1,12 @@
 // The column-generation route bound: never below the optimum (exact DP oracle), never above the arc
-// model's LP, independent of the starting ng-neighbourhoods once elementary, and still valid when
-// it is cut short. Route enumeration from its duals: finds an optimal solution when asked for the
-// optimum, and nothing when asked for more.
+// model's LP, independent of the starting ng-neighbourhoods and of bidirectional pricing once
+// elementary, and still valid when it is cut short. Route enumeration: lists exactly the routes a
+// brute force finds above a threshold; from the bound's duals it finds an optimal solution when
+// asked for the optimum, and nothing when asked for more.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <map>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -183,6 +186,114 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
   }
   // Most of them need the enumeration (the loosened bound alone does not exclude best + 1).
   EXPECT_GE(gaps, 20);
+}
+
+// Every elementary route with reduced profit >= threshold, the shortest per target set, by trying
+// every ordering of every target set on the instance's own matrix.
+std::map<std::uint64_t, Distance> brute_force_routes(const Instance& instance, const mip::TopFormulation& f,
+                                                     const std::vector<double>& duals, double mu, double threshold) {
+  const int targets = f.num_targets();
+  const auto d = [&](int a, int b) { return instance.distance(f.node_of[static_cast<std::size_t>(a)], f.node_of[static_cast<std::size_t>(b)]); };
+  std::map<std::uint64_t, Distance> best;
+  for (std::uint64_t set = 1; set < (std::uint64_t{1} << targets); ++set) {
+    std::vector<int> order;
+    double reduced = -mu;
+    for (int t = 1; t <= targets; ++t) {
+      if ((set >> (t - 1)) & 1U) {
+        order.push_back(t);
+        reduced += static_cast<double>(f.score[static_cast<std::size_t>(t)]) - duals[static_cast<std::size_t>(t)];
+      }
+    }
+    if (reduced < threshold) continue;
+    do {
+      Distance length = d(0, order.front()) + d(order.back(), f.end_node());
+      for (std::size_t k = 1; k < order.size(); ++k) length += d(order[k - 1], order[k]);
+      if (length > f.range_limit) continue;
+      auto [it, inserted] = best.try_emplace(set, length);
+      if (!inserted) it->second = std::min(it->second, length);
+    } while (std::next_permutation(order.begin(), order.end()));
+  }
+  return best;
+}
+
+// An asymmetric matrix that breaks the triangle inequality: Euclidean lengths stretched at random.
+Instance stretched_instance(Rng& rng, int targets) {
+  const testing::TinySpec spec = random_spec(rng, targets);
+  const Instance plain = make_instance(spec);
+  DistanceMatrix d = plain.distances();
+  for (Eigen::Index i = 0; i < d.rows(); ++i) {
+    for (Eigen::Index j = 0; j < d.cols(); ++j) d(i, j) *= 1.0 + 0.6 * rng.uniform();
+  }
+  InstanceBuilder builder;
+  builder.name("stretched");
+  for (NodeIndex v = 0; v < plain.num_nodes(); ++v) builder.add_node(static_cast<SourceId>(v), plain.score(v));
+  return builder.distances(d).closed_tours(spec.closed).fleet(spec.uavs, spec.range).build();
+}
+
+TEST(RouteBound, BidirectionalPricingConvergesToTheSameBound) {
+  // Joining half paths must price exactly what labelling over the whole range prices: once both
+  // converge to elementary LP solutions, their values agree (and neither is below the optimum).
+  Rng rng(31);
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int size = 6 + static_cast<int>(rng.below(7));
+    const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
+    // Exact pricing only: the heuristic rounds would find most columns before it runs.
+    RouteBoundOptions exact;
+    exact.heuristic_labels_per_node = 0;
+    RouteBoundOptions forward_only = exact;
+    forward_only.bidirectional = false;
+    const RouteBound both_ways = bound_of(instance, exact);
+    const RouteBound one_way = bound_of(instance, forward_only);
+    ASSERT_TRUE(both_ways.converged && one_way.converged) << "trial " << trial;
+    const double best = static_cast<double>(optimum(instance));
+    EXPECT_GE(both_ways.bound + 1e-6, best) << "trial " << trial;
+    if (!both_ways.elementary || !one_way.elementary) continue;
+    EXPECT_NEAR(both_ways.lp_value, one_way.lp_value, 1e-6) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GE(compared, 30);
+}
+
+TEST(RouteEnumeration, ListsExactlyTheRoutesAboveTheThresholdShortestPerSet) {
+  // Any duals will do (the listing does not need dual feasibility): drawn at random, with
+  // thresholds from "nearly every route" to "a handful", on Euclidean and stretched matrices.
+  Rng rng(77);
+  long long listed = 0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const int size = 4 + static_cast<int>(rng.below(4));
+    const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    if (f.num_targets() == 0) continue;
+    std::vector<double> duals(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+    for (int t = 1; t <= f.num_targets(); ++t) duals[static_cast<std::size_t>(t)] = 1.2 * rng.uniform() * static_cast<double>(f.score[static_cast<std::size_t>(t)]);
+    const double mu = rng.uniform() * 3.0;
+    const double threshold = -4.0 + 6.0 * rng.uniform();
+    const auto expected = brute_force_routes(instance, f, duals, mu, threshold);
+    const mip::RouteEnumeration got = mip::enumerate_routes(f, duals, mu, threshold, {}, Deadline());
+    ASSERT_TRUE(got.complete) << "trial " << trial << ": " << got.stopped_by;
+    ASSERT_EQ(got.routes.size(), expected.size()) << "trial " << trial;
+    for (const mip::EnumeratedRoute& route : got.routes) {
+      const auto it = expected.find(route.targets);
+      ASSERT_NE(it, expected.end()) << "trial " << trial << ": a route below the threshold or out of range";
+      EXPECT_NEAR(route.length, it->second, 1e-9) << "trial " << trial;
+      // The route itself visits exactly its set, once each, and is as long as claimed.
+      std::uint64_t seen = 0;
+      Distance length = 0.0;
+      int at = 0;
+      for (const int t : route.route) {
+        EXPECT_EQ(seen & (std::uint64_t{1} << (t - 1)), 0U) << "trial " << trial;
+        seen |= std::uint64_t{1} << (t - 1);
+        length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(t)]);
+        at = t;
+      }
+      length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(f.end_node())]);
+      EXPECT_EQ(seen, route.targets) << "trial " << trial;
+      EXPECT_NEAR(length, route.length, 1e-9) << "trial " << trial;
+    }
+    listed += static_cast<long long>(expected.size());
+  }
+  EXPECT_GE(listed, 200);  // the draws must leave routes to list
 }
 
 TEST(RouteEnumeration, GivesUpWithoutClaimingAnything) {
