@@ -8,8 +8,9 @@
 // The pricing problem (the route of largest reduced profit) is solved exactly over ng-routes
 // (Baldacci, Mingozzi, Roberti 2011): a route may revisit a target only after leaving its
 // neighbourhood, so the LP may use a few non-elementary routes and the bound stays valid (it
-// relaxes the route set). When the LP optimum uses such a route, the neighbourhoods on its cycle
-// grow and the LP is solved again (decremental state-space relaxation).
+// relaxes the route set). Exact rounds label from both depots up to half the range and join the
+// halves. When the LP optimum uses a non-elementary route, the neighbourhoods on its cycle grow
+// and the LP is solved again (decremental state-space relaxation).
 //
 // Whenever a pricing round finishes, the duals give a valid bound Σ π_i + m (μ + max(0, rc*)),
 // so a run stopped by the deadline or the label limit still returns the best bound it proved.

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
-#include <tuple>
 #include <unordered_map>
 #include <utility>
 
