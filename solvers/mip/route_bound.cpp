@@ -323,13 +323,13 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, D
         const Label& tail = ends.labels[static_cast<std::size_t>(e_index)];
         const double value = head.profit + tail.profit - mu;
         if (value <= found.cutoff()) break;
+        if (++joins % kLabelsPerCheck == 0 && deadline.expired()) {
+          stopped = true;
+          return;
+        }
         if (length + tail.length > f.range_limit) continue;
         if ((ng.translate(arc.head, tail.memory, head.node) & head.memory) != 0) continue;
         found.offer(value, static_cast<int>(s_index), e_index);
-      }
-      if (++joins % kLabelsPerCheck == 0 && deadline.expired()) {
-        stopped = true;
-        return;
       }
     }
   }

@@ -198,12 +198,12 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const std::vector<dou
       for (const int e_index : ends_at[static_cast<std::size_t>(arc.head)]) {
         const HalfPath& tail = ends.paths[static_cast<std::size_t>(e_index)];
         if (tail.profit < needed) break;
+        if (++joins % kLabelsPerCheck == 0 && deadline.expired()) return stop("time");
         if ((tail.visited & head.visited) != 0 || length + tail.length > f.range_limit) continue;
         if (!keep(head.visited | tail.visited, Joined{length + tail.length, static_cast<int>(s_index), e_index})) {
           return stop("routes");
         }
       }
-      if (++joins % kLabelsPerCheck == 0 && deadline.expired()) return stop("time");
     }
   }
   result.routes.reserve(shortest_route.size());
