@@ -4,7 +4,7 @@
 //   bench_mip_reach                 quick look: m=2, FR=CD/2, seed 1, K = 10, 15, 20; 10 s limit
 //   bench_mip_reach --full          m in {2,3}, FR in {CD/2, CD}, seeds 1..5, K = 10, 15, 20, ...
 //                                   until the score phase is not proven within the limit (60 s)
-//   bench_mip_reach --ablation      cut families on/off on a fixed set of instances
+//   bench_mip_reach --ablation      cut families on/off on a fixed set of instances (arc model alone)
 //   options: --limit S, --step K, --kmax K, --seeds N, --m M, --range R (one fleet / range only),
 //            --score-only (no distance phase: a run ends as soon as the score is proven),
 //            --until-distance-fails (stop a series at the first K whose distance phase is not proven)
@@ -126,6 +126,10 @@ int ablation(double limit_s) {
   std::vector<Variant> variants;
   MipParams base;
   base.distance_phase = false;  // the cuts are judged on the score proof
+  // ... of the arc model alone: the cuts live there, and the route bound would close these cases
+  // before branch-and-cut starts.
+  base.route_bound = false;
+  base.route_enumeration = false;
   variants.push_back({"default", base});
   MipParams with_cbc = base;
   with_cbc.cbc_cuts = true;

@@ -237,9 +237,13 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
     if (forward && label.node != depot && label.length + closing[static_cast<std::size_t>(label.node)] <= f.range_limit) {
       found.offer(label.profit - mu, index, -1);
     }
-    // Nothing beyond this label can beat the best route so far (nor be improving).
+    // Nothing beyond this label can beat the best route so far (nor be improving): it is not
+    // extended, and not joined either (it stays in `live`, where it still dominates).
     const double prospect_here = label.profit + prospect(label.node, label.length) - mu;
-    if (prospect_here <= std::max(found.best(), kImprovingProfit)) continue;
+    if (prospect_here <= std::max(found.best(), kImprovingProfit)) {
+      result.dead[static_cast<std::size_t>(index)] = 1;
+      continue;
+    }
     for (int arc_index : arcs_on[static_cast<std::size_t>(label.node)]) {
       const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
       const int next = forward ? arc.head : arc.tail;
