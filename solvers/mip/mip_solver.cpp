@@ -596,8 +596,51 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   bool distance_skipped_for_time = false;
   bool distance_by_enumeration = false;
   const bool distance_wanted = params_.distance_phase && score_proven && !best.empty();
-  if (distance_wanted && params_.route_enumeration && route_bound_kept && std::isfinite(route_bound_kept->bound) &&
-      !context.deadline.expired()) {
+  bool distance_enumerated = false;  // the distance bound's enumeration ran (complete or not)
+  const char* distance_method = "branch-and-cut";
+  const auto prove_distance = [&](const std::vector<double>& solution, long long nodes, double time_s, const char* method) {
+    best = solution;
+    distance_by_enumeration = true;
+    distance_method = method;
+    distance_phase.ran = true;
+    distance_phase.proven = true;
+    distance_phase.best = best;
+    distance_phase.objective = distance_phase.bound = distance_of(formulation, best.data());
+    distance_phase.nodes = nodes;
+    distance_phase.time_s = time_s;
+  };
+  if (distance_wanted && params_.route_bound && !context.deadline.expired()) {
+    // The route LP of phase 2 (min distance, score at least the optimum) bounds the distance from
+    // below; it proves the incumbent, or its duals leave few routes for a shortest packing.
+    const Distance incumbent = distance_of(formulation, best.data());
+    const Solution proven = mip::decode_solution(formulation, best.data());
+    mip::RouteBoundOptions lower_options;
+    lower_options.stop_above = incumbent - kDistanceCutoffIncrement;
+    const mip::RouteBound lower =
+        mip::compute_distance_bound(formulation, mip::local_routes(formulation, instance, proven), best_score, lower_options,
+                                    share_of_time_left(context.deadline, params_.route_bound_share));
+    details["distance_route_bound"] = lower.to_json();
+    if (std::isfinite(lower.bound) && lower.bound >= incumbent - kDistanceCutoffIncrement) {
+      prove_distance(best, 0, lower.time_s, "route-bound");
+    } else if (std::isfinite(lower.bound) && params_.route_enumeration && !context.deadline.expired()) {
+      distance_enumerated = true;
+      mip::EnumerationOptions enumeration_options;
+      enumeration_options.known_distance = incumbent;
+      const mip::RoutePacking packing = mip::pack_enumerated_routes(
+          formulation, lower.prices(formulation), mip::distance_threshold(lower, incumbent), best_score,
+          mip::PackingGoal::least_distance, enumeration_options,
+          share_of_time_left(context.deadline, params_.route_bound_share));
+      details["distance_enumeration"] = packing.to_json();
+      std::vector<double> shortest;
+      if (packing.complete && packing.found && packing.best_score == best_score &&
+          mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
+          distance_of(formulation, shortest.data()) <= incumbent + kDistanceCutoffIncrement) {
+        prove_distance(shortest, packing.nodes, lower.time_s + packing.time_s, "route-enumeration");
+      }
+    }
+  }
+  if (distance_wanted && !distance_by_enumeration && !distance_enumerated && params_.route_enumeration &&
+      route_bound_kept && std::isfinite(route_bound_kept->bound) && !context.deadline.expired()) {
     // Every solution with the optimal score is made of routes above the threshold for that score:
     // the shortest packing of them is the proven phase-2 optimum. The threshold is tighter, and the
     // routes fewer, with the converged LP's duals: column generation that stopped early for the
@@ -618,14 +661,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     if (packing.complete && packing.found && packing.best_score == best_score &&
         mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
         distance_of(formulation, shortest.data()) <= distance_of(formulation, best.data()) + kDistanceCutoffIncrement) {
-      best = std::move(shortest);
-      distance_by_enumeration = true;
-      distance_phase.ran = true;
-      distance_phase.proven = true;
-      distance_phase.best = best;
-      distance_phase.objective = distance_phase.bound = distance_of(formulation, best.data());
-      distance_phase.nodes = packing.nodes;
-      distance_phase.time_s = packing.time_s;
+      prove_distance(shortest, packing.nodes, packing.time_s, "route-enumeration");
     }
   }
   if (distance_wanted && !distance_by_enumeration) {
@@ -674,7 +710,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   details["phase"] = {{"score", phase_json(score_phase, -1.0)}, {"distance", phase_json(distance_phase, 1.0)}};
   details["phase"]["score"]["proven"] = score_proven;
   details["phase"]["distance"]["skipped_for_time"] = distance_skipped_for_time;
-  details["phase"]["distance"]["method"] = distance_by_enumeration ? "route-enumeration" : "branch-and-cut";
+  details["phase"]["distance"]["method"] = distance_method;
   if (repaired) details["repaired"] = true;
   result.stats.time_s = context.deadline.elapsed_s();
   return result;

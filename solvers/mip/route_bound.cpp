@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <set>
 #include <utility>
@@ -197,8 +198,8 @@ struct Labelling {
 // With `labels_per_node` > 0 it is a heuristic: a node keeps at most that many labels (those that
 // collected most), which finds improving routes fast while the duals are still far off.
 Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit, double mu,
-                      const std::vector<char>& candidate, PathSide side, Distance max_length, int labels_per_node,
-                      long long label_limit, const Deadline& deadline, ImprovingRoutes& found) {
+                      double length_weight, const std::vector<char>& candidate, PathSide side, Distance max_length,
+                      int labels_per_node, long long label_limit, const Deadline& deadline, ImprovingRoutes& found) {
   const bool forward = side == PathSide::from_start;
   const int end = f.end_node();
   const int depot = forward ? 0 : end;
@@ -235,11 +236,12 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
     if (result.dead[static_cast<std::size_t>(index)]) continue;
     const Label label = labels[static_cast<std::size_t>(index)];
     if (forward && label.node != depot && label.length + closing[static_cast<std::size_t>(label.node)] <= f.range_limit) {
-      found.offer(label.profit - mu, index, -1);
+      found.offer(label.profit - length_weight * (label.length + closing[static_cast<std::size_t>(label.node)]) - mu, index, -1);
     }
     // Nothing beyond this label can beat the best route so far (nor be improving): it is not
     // extended, and not joined either (it stays in `live`, where it still dominates).
-    const double prospect_here = label.profit + prospect(label.node, label.length) - mu;
+    const double prospect_here = label.profit + prospect(label.node, label.length) -
+                                 length_weight * (label.length + to_other_depot[static_cast<std::size_t>(label.node)]) - mu;
     if (prospect_here <= std::max(found.best(), kImprovingProfit)) {
       result.dead[static_cast<std::size_t>(index)] = 1;
       continue;
@@ -252,7 +254,10 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       const Distance length = label.length + arc.length;
       if (length > max_length || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
       const double collected = label.profit + profit[static_cast<std::size_t>(next)];
-      if (collected + prospect(next, length) - mu <= std::max(found.best(), kImprovingProfit)) continue;
+      if (collected + prospect(next, length) - length_weight * (length + to_other_depot[static_cast<std::size_t>(next)]) - mu <=
+          std::max(found.best(), kImprovingProfit)) {
+        continue;
+      }
       const Memory memory = ng.extend(label.node, label.memory, next);
       auto& here = live[static_cast<std::size_t>(next)];
       bool dominated = false;
@@ -275,9 +280,10 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       }
       if (labels_per_node > 0 && static_cast<int>(here.size()) >= labels_per_node) {
         result.truncated = true;
-        const auto poorest = std::min_element(here.begin(), here.end(),
-                                              [](const Live& x, const Live& y) { return x.profit < y.profit; });
-        if (poorest->profit >= collected) continue;
+        // The poorest by what it collected net of its length (the length weighs in phase 2).
+        const auto net = [&](const Live& x) { return x.profit - length_weight * x.length; };
+        const auto poorest = std::min_element(here.begin(), here.end(), [&](const Live& x, const Live& y) { return net(x) < net(y); });
+        if (net(*poorest) >= collected - length_weight * length) continue;
         result.dead[static_cast<std::size_t>(poorest->index)] = 1;
         *poorest = here.back();
         here.pop_back();
@@ -300,19 +306,22 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
 // splits uniquely into its longest start path within half the range, the arc leaving it and the
 // rest (at most half the range long). The join is an ng-route when no target is remembered by
 // both halves (Baldacci, Mingozzi, Roberti 2011).
-void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, Distance half, const Labelling& starts,
-                 const Labelling& ends, const Deadline& deadline, ImprovingRoutes& found, bool& stopped) {
+void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, double length_weight, Distance half,
+                 const Labelling& starts, const Labelling& ends, const Deadline& deadline, ImprovingRoutes& found,
+                 bool& stopped) {
   const int end = f.end_node();
-  // Per first target, the undominated backward labels by decreasing profit: a scan stops as soon
-  // as the pair can no longer improve.
+  // Per first target, the undominated backward labels by decreasing net profit (profit less the
+  // weighted length): a scan stops as soon as the pair can no longer improve.
   std::vector<std::vector<int>> ends_at(static_cast<std::size_t>(end + 1));
   for (std::size_t k = 1; k < ends.labels.size(); ++k) {
     if (!ends.dead[k]) ends_at[static_cast<std::size_t>(ends.labels[k].node)].push_back(static_cast<int>(k));
   }
   for (auto& list : ends_at) {
-    std::stable_sort(list.begin(), list.end(), [&](int x, int y) {
-      return ends.labels[static_cast<std::size_t>(x)].profit > ends.labels[static_cast<std::size_t>(y)].profit;
-    });
+    const auto net = [&](int k) {
+      const Label& label = ends.labels[static_cast<std::size_t>(k)];
+      return label.profit - length_weight * label.length;
+    };
+    std::stable_sort(list.begin(), list.end(), [&](int x, int y) { return net(x) > net(y); });
   }
   long long joins = 0;
   for (std::size_t s_index = 0; s_index < starts.labels.size(); ++s_index) {
@@ -325,7 +334,7 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, D
       if (arc.head == end || length <= half || ng.forbids(head.node, head.memory, arc.head)) continue;
       for (const int e_index : ends_at[static_cast<std::size_t>(arc.head)]) {
         const Label& tail = ends.labels[static_cast<std::size_t>(e_index)];
-        const double value = head.profit + tail.profit - mu;
+        const double value = head.profit + tail.profit - length_weight * (length + tail.length) - mu;
         if (value <= found.cutoff()) break;
         if (++joins % kLabelsPerCheck == 0 && deadline.expired()) {
           stopped = true;
@@ -339,11 +348,12 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, D
   }
 }
 
-// The ng-routes of largest reduced profit Σ (p_i − π_i) − μ. Exact rounds label from both depots
+// The ng-routes of largest reduced profit Σ profit_i − length_weight·length − μ (length_weight is 0
+// for the score bound, 1 for the distance bound). Exact rounds label from both depots
 // up to half the range and join the halves; heuristic rounds (`labels_per_node` > 0) label forward
 // only, keeping that many labels per node, and are never complete.
 Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit,
-              double mu, bool shortcuts, int labels_per_node, const RouteBoundOptions& options,
+              double mu, double length_weight, bool shortcuts, int labels_per_node, const RouteBoundOptions& options,
               const Deadline& deadline) {
   Pricing result;
   const int end = f.end_node();
@@ -354,18 +364,18 @@ Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vect
   ImprovingRoutes found(options.columns_per_round);
   const bool bidirectional = labels_per_node == 0 && options.bidirectional;
   const Distance half = bidirectional ? 0.5 * f.range_limit : kInfinity;
-  const Labelling starts = grow_labels(f, ng, profit, mu, candidate, PathSide::from_start, half, labels_per_node,
-                                       options.label_limit, deadline, found);
+  const Labelling starts = grow_labels(f, ng, profit, mu, length_weight, candidate, PathSide::from_start, half,
+                                       labels_per_node, options.label_limit, deadline, found);
   result.labels = static_cast<long long>(starts.labels.size());
   if (starts.stopped) return result;
   Labelling ends;
   if (bidirectional) {
-    ends = grow_labels(f, ng, profit, mu, candidate, PathSide::to_end, half, 0, options.label_limit - result.labels,
-                       deadline, found);
+    ends = grow_labels(f, ng, profit, mu, length_weight, candidate, PathSide::to_end, half, 0,
+                       options.label_limit - result.labels, deadline, found);
     result.labels += static_cast<long long>(ends.labels.size());
     if (ends.stopped) return result;
     bool stopped = false;
-    join_halves(f, ng, mu, half, starts, ends, deadline, found, stopped);
+    join_halves(f, ng, mu, length_weight, half, starts, ends, deadline, found, stopped);
     if (stopped) return result;
   }
   result.complete = !starts.truncated;
@@ -391,15 +401,23 @@ bool is_elementary(const std::vector<int>& route) {
 }
 
 // The restricted master: one column per route, rows for the targets (<= 1) and the fleet (<= m).
-// Clp minimises, so a column's cost is minus its score.
+// Clp minimises: a column's cost is minus its score for the score bound; for the distance bound
+// it is the route's length, and one more row asks for a score of at least `min_score`.
 class Master {
  public:
-  explicit Master(const TopFormulation& f) : f_(f), targets_(f.num_targets()) {
+  Master(const TopFormulation& f, std::optional<Score> min_score)
+      : f_(f), targets_(f.num_targets()), distance_(min_score.has_value()),
+        length_(static_cast<std::size_t>((f.end_node() + 1) * (f.end_node() + 1)), kInfinity) {
+    for (const Arc& arc : f.arcs) length_[static_cast<std::size_t>(arc.tail * (f.end_node() + 1) + arc.head)] = arc.length;
     CoinPackedMatrix matrix(true, 0, 0);
-    matrix.setDimensions(targets_ + 1, 0);
+    matrix.setDimensions(targets_ + (distance_ ? 2 : 1), 0);
     std::vector<double> row_upper(static_cast<std::size_t>(targets_), 1.0);
     row_upper.push_back(static_cast<double>(f.uavs));
-    const std::vector<double> row_lower(row_upper.size(), -COIN_DBL_MAX);
+    std::vector<double> row_lower(row_upper.size(), -COIN_DBL_MAX);
+    if (distance_) {
+      row_lower.push_back(static_cast<double>(*min_score));
+      row_upper.push_back(COIN_DBL_MAX);
+    }
     lp_.loadProblem(matrix, nullptr, nullptr, nullptr, row_lower.data(), row_upper.data());
     lp_.messageHandler()->setLogLevel(0);
     lp_.setHintParam(OsiDoDualInResolve, false, OsiHintDo);
@@ -420,7 +438,8 @@ class Master {
       k = next;
     }
     column.insert(targets_, 1.0);
-    lp_.addCol(column, 0.0, COIN_DBL_MAX, -score);
+    if (distance_) column.insert(targets_ + 1, score);
+    lp_.addCol(column, 0.0, COIN_DBL_MAX, distance_ ? route_length(route) : -score);
     routes_.push_back(route);
     return true;
   }
@@ -435,10 +454,11 @@ class Master {
     return lp_.isProvenOptimal();
   }
 
-  double value() const { return -lp_.getObjValue(); }
-  // Duals of the target rows (π) and the fleet row (μ), made non-negative.
+  double value() const { return distance_ ? lp_.getObjValue() : -lp_.getObjValue(); }
+  // Duals of the target rows (π), the fleet row (μ) and the score row (σ), made non-negative.
   double target_dual(int target) const { return std::max(0.0, -lp_.getRowPrice()[target - 1]); }
   double fleet_dual() const { return std::max(0.0, -lp_.getRowPrice()[targets_]); }
+  double score_dual() const { return distance_ ? std::max(0.0, lp_.getRowPrice()[targets_ + 1]) : 1.0; }
   int columns() const { return static_cast<int>(routes_.size()); }
   // Drops every column that visits a target twice: after the ng-sets grew, pricing regenerates
   // those that are still ng-routes.
@@ -467,8 +487,21 @@ class Master {
   }
 
  private:
+  Distance route_length(const std::vector<int>& route) const {
+    const auto nodes = static_cast<std::size_t>(f_.end_node() + 1);
+    Distance total = 0.0;
+    int at = 0;
+    for (const int t : route) {
+      total += length_[static_cast<std::size_t>(at) * nodes + static_cast<std::size_t>(t)];
+      at = t;
+    }
+    return total + length_[static_cast<std::size_t>(at) * nodes + static_cast<std::size_t>(f_.end_node())];
+  }
+
   const TopFormulation& f_;
   int targets_;
+  bool distance_;
+  std::vector<Distance> length_;  // arc lengths by (tail, head); +infinity where there is no arc
   OsiClpSolverInterface lp_;
   std::set<std::vector<int>> keys_;
   std::vector<std::vector<int>> routes_;
@@ -507,27 +540,37 @@ nlohmann::json RouteBound::to_json() const {
           {"neighbourhood_growths", neighbourhood_growths},
           {"labels", labels},
           {"stopped", stopped},
+          {"distance", distance},
+          {"score_dual", score_dual},
           {"time_s", time_s}};
 }
 
-RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
-                               const RouteBoundOptions& options, const Deadline& deadline) {
+namespace {
+
+// Column generation for the score bound (no `min_score`) or the distance bound.
+RouteBound generate_columns(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
+                            std::optional<Score> min_score, const RouteBoundOptions& options, const Deadline& deadline) {
   const auto started = std::chrono::steady_clock::now();
+  const bool distance = min_score.has_value();
   RouteBound result;
+  result.distance = distance;
+  result.bound = distance ? -kInfinity : kInfinity;
   const int targets = f.num_targets();
   if (targets == 0) {
-    result.bound = 0.0;
     result.converged = result.elementary = true;
     result.target_duals.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+    // Nothing can be visited: every solution scores 0 and flies 0, and none scores more.
+    result.bound = distance && *min_score > 0 ? kInfinity : 0.0;
     return result;
   }
-  Master master(f);
+  Master master(f, min_score);
   for (int t = 1; t <= targets; ++t) master.add({t});
   for (const auto& route : start_routes) master.add(route);
   Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
   const bool shortcuts = shortcuts_hold(f);
+  const double length_weight = distance ? 1.0 : 0.0;
   std::vector<double> duals(static_cast<std::size_t>(f.end_node() + 1), 0.0);  // π, 0 at the depots
-  std::vector<double> profit = duals;                                           // p − π
+  std::vector<double> profit = duals;                                           // σ p − π (σ = 1: score)
 
   while (!deadline.expired()) {
     if (!master.solve()) {
@@ -535,17 +578,19 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
       break;
     }
     result.lp_value = master.value();
+    const double sigma = master.score_dual();
     double dual_total = 0.0;
     for (int t = 1; t <= targets; ++t) {
       duals[static_cast<std::size_t>(t)] = master.target_dual(t);
-      profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) - duals[static_cast<std::size_t>(t)];
+      profit[static_cast<std::size_t>(t)] =
+          sigma * static_cast<double>(f.score[static_cast<std::size_t>(t)]) - duals[static_cast<std::size_t>(t)];
       dual_total += duals[static_cast<std::size_t>(t)];
     }
     const double mu = master.fleet_dual();
     // A quick heuristic round first; the exact one only when it finds nothing.
     Pricing pricing;
     if (options.heuristic_labels_per_node > 0) {
-      pricing = price(f, ng, profit, mu, shortcuts, options.heuristic_labels_per_node, options, deadline);
+      pricing = price(f, ng, profit, mu, length_weight, shortcuts, options.heuristic_labels_per_node, options, deadline);
       ++result.heuristic_rounds;
       result.labels += pricing.labels;
       int added = 0;
@@ -553,7 +598,7 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
       if (added > 0) continue;
       if (deadline.expired()) break;
     }
-    pricing = price(f, ng, profit, mu, shortcuts, 0, options, deadline);
+    pricing = price(f, ng, profit, mu, length_weight, shortcuts, 0, options, deadline);
     ++result.rounds;
     result.labels += pricing.labels;
     if (!pricing.complete) {
@@ -561,17 +606,20 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
       break;
     }
     // The duals, with μ raised by the best reduced profit, are feasible for the dual of the full
-    // route LP: their objective bounds every solution's score. Pricing prunes what cannot beat
-    // kImprovingProfit, so the best it reports is exact only above that: μ is raised by at least
-    // that much.
+    // route LP: their objective bounds every solution's score (or distance, from below). Pricing
+    // prunes what cannot beat kImprovingProfit, so the best it reports is exact only above that:
+    // μ is raised by at least that much.
     const double raised_mu = mu + std::max(kImprovingProfit, pricing.best);
-    const double lagrangian = dual_total + static_cast<double>(f.uavs) * raised_mu;
-    if (lagrangian < result.bound) {
+    const double fleet_term = static_cast<double>(f.uavs) * raised_mu;
+    const double lagrangian = distance ? sigma * static_cast<double>(*min_score) - dual_total - fleet_term
+                                       : dual_total + fleet_term;
+    if (distance ? lagrangian > result.bound : lagrangian < result.bound) {
       result.bound = lagrangian;
       result.target_duals = duals;
       result.fleet_dual = raised_mu;
+      result.score_dual = sigma;
     }
-    if (result.bound < options.stop_below) {
+    if (distance ? result.bound >= options.stop_above : result.bound < options.stop_below) {
       result.reached_stop_below = true;
       break;
     }
@@ -598,6 +646,31 @@ RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::v
   result.columns = master.columns();
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
+}
+
+}  // namespace
+
+RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
+                               const RouteBoundOptions& options, const Deadline& deadline) {
+  return generate_columns(f, start_routes, std::nullopt, options, deadline);
+}
+
+RouteBound compute_distance_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
+                                  Score min_score, const RouteBoundOptions& options, const Deadline& deadline) {
+  return generate_columns(f, start_routes, min_score, options, deadline);
+}
+
+RoutePrices RouteBound::prices(const TopFormulation& f) const {
+  RoutePrices prices;
+  prices.profit.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+  const double sigma = distance ? score_dual : 1.0;
+  for (int t = 1; t <= f.num_targets() && static_cast<std::size_t>(t) < target_duals.size(); ++t) {
+    prices.profit[static_cast<std::size_t>(t)] =
+        sigma * static_cast<double>(f.score[static_cast<std::size_t>(t)]) - target_duals[static_cast<std::size_t>(t)];
+  }
+  prices.fleet = fleet_dual;
+  prices.length_weight = distance ? 1.0 : 0.0;
+  return prices;
 }
 
 }  // namespace uavcover::mip

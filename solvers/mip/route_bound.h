@@ -36,6 +36,17 @@ struct RouteBoundOptions {
   int heuristic_labels_per_node = 8;
   // Stop as soon as the bound is below this: the caller needs no more (e.g. it proves its incumbent).
   double stop_below = -std::numeric_limits<double>::infinity();
+  // The distance bound's counterpart: stop as soon as the lower bound is at least this.
+  double stop_above = std::numeric_limits<double>::infinity();
+};
+
+// A dual point priced on routes: the reduced profit of route r is
+//     Σ_{i∈r} profit_i − length_weight · length(r) − fleet,
+// and it is at most 0 for every route (the dual point is feasible).
+struct RoutePrices {
+  std::vector<double> profit;  // per local node, 0 at the depots
+  double fleet = 0.0;
+  double length_weight = 0.0;
 };
 
 struct RouteBound {
@@ -57,7 +68,14 @@ struct RouteBound {
   // bound = Σ π + m·μ. Empty while `bound` is infinite. Route enumeration starts from it.
   std::vector<double> target_duals;
   double fleet_dual = 0.0;
+  // The distance bound (compute_distance_bound) also has σ, the dual of its score row; then
+  // `bound` is a lower bound on the distance, Σ_{i∈r} (σ p_i − π_i) − length(r) − μ <= 0 for every
+  // route, and bound = σ·min_score − Σ π − m·μ.
+  bool distance = false;
+  double score_dual = 0.0;
 
+  // The reduced profits of routes under the dual point that gave `bound` (needs a finite bound).
+  RoutePrices prices(const TopFormulation& formulation) const;
   nlohmann::json to_json() const;
 };
 
@@ -66,5 +84,14 @@ struct RouteBound {
 RouteBound compute_route_bound(const TopFormulation& formulation,
                                const std::vector<std::vector<int>>& start_routes,
                                const RouteBoundOptions& options, const Deadline& deadline);
+
+// Phase 2's counterpart (docs/mip.md, "Distance bound"): a lower bound on the total distance of any
+// solution scoring at least `min_score`, from the LP
+//     min Σ_r d(r) λ_r   s.t.   Σ_r a_ir λ_r <= 1,   Σ_r λ_r <= m,   Σ_r p(r) λ_r >= min_score,
+// by the same column generation (pricing maximises Σ (σ p_i − π_i) − d(r) − μ). The start routes
+// must score at least `min_score` together, so that the first master is feasible.
+RouteBound compute_distance_bound(const TopFormulation& formulation,
+                                  const std::vector<std::vector<int>>& start_routes, Score min_score,
+                                  const RouteBoundOptions& options, const Deadline& deadline);
 
 }  // namespace uavcover::mip

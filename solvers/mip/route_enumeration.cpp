@@ -65,8 +65,9 @@ struct HalfPaths {
   const char* stopped_by = "";  // "", "labels" or "time"
 };
 
-HalfPaths grow_half_paths(const TopFormulation& f, PathSide side, const std::vector<double>& profit, double mu,
-                          double threshold, Distance half, long long label_limit, const Deadline& deadline) {
+HalfPaths grow_half_paths(const TopFormulation& f, PathSide side, const RoutePrices& prices, double threshold,
+                          Distance half, long long label_limit, const Deadline& deadline) {
+  const std::vector<double>& profit = prices.profit;
   const bool forward = side == PathSide::from_start;
   const int end = f.end_node();
   const int depot = forward ? 0 : end;
@@ -89,7 +90,8 @@ HalfPaths grow_half_paths(const TopFormulation& f, PathSide side, const std::vec
         const Distance length = here.length + arc.length;
         if (length > half || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
         const double collected = here.profit + profit[static_cast<std::size_t>(next)];
-        if (collected + prospect(next, length) - mu < threshold) continue;
+        const Distance at_least = length + to_other_depot[static_cast<std::size_t>(next)];
+        if (collected + prospect(next, length) - prices.length_weight * at_least - prices.fleet < threshold) continue;
         const HalfPath grown{next, index, here.visited | bit(next), length, collected};
         auto [it, inserted] = next_level.try_emplace(SetAndNode{grown.visited, next}, static_cast<int>(paths.size()));
         if (inserted) {
@@ -133,19 +135,17 @@ nlohmann::json RoutePacking::to_json() const {
           {"time_s", time_s}};
 }
 
-RouteEnumeration enumerate_routes(const TopFormulation& f, const std::vector<double>& target_duals, double mu,
-                                  double threshold, const EnumerationOptions& options, const Deadline& deadline) {
+RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& prices, double threshold,
+                                  const EnumerationOptions& options, const Deadline& deadline) {
   RouteEnumeration result;
   const int targets = f.num_targets();
   const int end = f.end_node();
-  if (targets > kMaxTargets || target_duals.size() != static_cast<std::size_t>(end + 1)) {
+  if (targets > kMaxTargets || prices.profit.size() != static_cast<std::size_t>(end + 1)) {
     result.stopped_by = "targets";
     return result;
   }
-  std::vector<double> profit(static_cast<std::size_t>(end + 1), 0.0);
-  for (int t = 1; t <= targets; ++t) {
-    profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) - target_duals[static_cast<std::size_t>(t)];
-  }
+  const double mu = prices.fleet;
+  const double weight = prices.length_weight;
   const auto stop = [&](const char* reason) {
     result.stopped_by = reason;
     result.routes.clear();
@@ -157,21 +157,20 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const std::vector<dou
   // long (routes that end before the middle close straight from a start path). Growing halves
   // only keeps the number of partial paths near the square root of growing whole routes.
   const Distance half = 0.5 * f.range_limit;
-  const HalfPaths starts = grow_half_paths(f, PathSide::from_start, profit, mu, threshold, half, options.label_limit, deadline);
+  const HalfPaths starts = grow_half_paths(f, PathSide::from_start, prices, threshold, half, options.label_limit, deadline);
   result.labels = static_cast<long long>(starts.paths.size());
   if (*starts.stopped_by != '\0') return stop(starts.stopped_by);
-  const HalfPaths ends = grow_half_paths(f, PathSide::to_end, profit, mu, threshold, half,
+  const HalfPaths ends = grow_half_paths(f, PathSide::to_end, prices, threshold, half,
                                          options.label_limit - result.labels, deadline);
   result.labels += static_cast<long long>(ends.paths.size());
   if (*ends.stopped_by != '\0') return stop(ends.stopped_by);
-  // Per first target, the paths to the end by decreasing reduced profit: a join scans them only
-  // while the sum can still reach the threshold.
+  // Per first target, the paths to the end by decreasing net profit (reduced profit less the
+  // weighted length): a join scans them only while the sum can still reach the threshold.
   std::vector<std::vector<int>> ends_at(static_cast<std::size_t>(end + 1));
   for (std::size_t k = 1; k < ends.paths.size(); ++k) ends_at[static_cast<std::size_t>(ends.paths[k].node)].push_back(static_cast<int>(k));
   for (auto& list : ends_at) {
-    std::stable_sort(list.begin(), list.end(), [&](int a, int b) {
-      return ends.paths[static_cast<std::size_t>(a)].profit > ends.paths[static_cast<std::size_t>(b)].profit;
-    });
+    const auto net = [&](int k) { return ends.paths[static_cast<std::size_t>(k)].profit - weight * ends.paths[static_cast<std::size_t>(k)].length; };
+    std::stable_sort(list.begin(), list.end(), [&](int a, int b) { return net(a) > net(b); });
   }
   std::unordered_map<TargetSet, Joined> shortest_route;
   const auto keep = [&](TargetSet visited, Joined joined) {
@@ -186,7 +185,7 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const std::vector<dou
       const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
       const Distance length = head.length + arc.length;
       if (arc.head == end) {
-        if (s_index > 0 && length <= f.range_limit && head.profit - mu >= threshold &&
+        if (s_index > 0 && length <= f.range_limit && head.profit - weight * length - mu >= threshold &&
             !keep(head.visited, Joined{length, static_cast<int>(s_index), -1})) {
           return stop("routes");
         }
@@ -194,10 +193,10 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const std::vector<dou
       }
       // Within the first half, the start path grown by this arc is a start path of its own.
       if ((head.visited & bit(arc.head)) != 0 || length <= half) continue;
-      const double needed = threshold + mu - head.profit;
+      const double needed = threshold + mu + weight * length - head.profit;
       for (const int e_index : ends_at[static_cast<std::size_t>(arc.head)]) {
         const HalfPath& tail = ends.paths[static_cast<std::size_t>(e_index)];
-        if (tail.profit < needed) break;
+        if (tail.profit - weight * tail.length < needed) break;
         if (++joins % kLabelsPerCheck == 0 && deadline.expired()) return stop("time");
         if ((tail.visited & head.visited) != 0 || length + tail.length > f.range_limit) continue;
         if (!keep(head.visited | tail.visited, Joined{length + tail.length, static_cast<int>(s_index), e_index})) {
@@ -220,8 +219,28 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const std::vector<dou
   return result;
 }
 
+double score_threshold(const RouteBound& score_bound, Score target) {
+  return static_cast<double>(target) - score_bound.bound - 1e-6 * std::max(1.0, std::abs(score_bound.bound));
+}
+
+double distance_threshold(const RouteBound& distance_bound, Distance distance_limit) {
+  return -(distance_limit - distance_bound.bound) - 1e-6 * std::max(1.0, std::abs(distance_limit));
+}
+
 RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& bound, Score target,
                                     PackingGoal goal, const EnumerationOptions& options,
+                                    const Deadline& deadline) {
+  if (!std::isfinite(bound.bound) || bound.distance) {
+    RoutePacking none;
+    none.target = target;
+    none.stopped_by = "targets";
+    return none;
+  }
+  return pack_enumerated_routes(f, bound.prices(f), score_threshold(bound, target), target, goal, options, deadline);
+}
+
+RoutePacking pack_enumerated_routes(const TopFormulation& f, const RoutePrices& prices, double threshold,
+                                    Score target, PackingGoal goal, const EnumerationOptions& options,
                                     const Deadline& deadline) {
   const auto started = std::chrono::steady_clock::now();
   RoutePacking result;
@@ -232,10 +251,8 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
     return result;
   };
   const int targets = f.num_targets();
-  if (!std::isfinite(bound.bound)) return finish("targets");
-  // LP noise must never drop a route that belongs to a better solution: the threshold is lowered.
-  result.threshold = static_cast<double>(target) - bound.bound - 1e-6 * std::max(1.0, std::abs(bound.bound));
-  const RouteEnumeration enumeration = enumerate_routes(f, bound.target_duals, bound.fleet_dual, result.threshold, options, deadline);
+  result.threshold = threshold;
+  const RouteEnumeration enumeration = enumerate_routes(f, prices, threshold, options, deadline);
   result.labels = enumeration.labels;
   if (!enumeration.complete) return finish(enumeration.stopped_by);
   result.routes_enumerated = static_cast<long long>(enumeration.routes.size());
@@ -284,6 +301,11 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& b
   model.setUseElapsedTime(true);
   // Distances are promised to 1e-6; CBC's default cutoff increment (1e-5) is coarser.
   if (by_distance) model.setCutoffIncrement(1e-7);
+  // Nothing longer than the known packing is wanted: a cutoff just above it prunes the tree
+  // without ever cutting off that packing itself (its routes are above the threshold).
+  if (by_distance && std::isfinite(options.known_distance)) {
+    model.setCutoff(options.known_distance + 1e-6 * std::max(1.0, options.known_distance));
+  }
   const double remaining = deadline.remaining_s();
   if (std::isfinite(remaining)) model.setMaximumSeconds(std::max(0.0, remaining));
   model.branchAndBound();

@@ -7,6 +7,7 @@
 // enumerate every elementary one (the shortest per target set), and solve the set packing over
 // them exactly (CBC). A packing optimum below T proves that no solution reaches T.
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -26,10 +27,11 @@ enum class PackingGoal { most_score, least_distance };
 struct EnumerationOptions {
   long long label_limit = 3'000'000;  // partial paths; beyond it the enumeration gives up
   long long route_limit = 200'000;    // target sets closed into routes; beyond it, gives up
+  // least_distance: a packing at most this long is known (the incumbent); CBC prunes against it.
+  Distance known_distance = std::numeric_limits<Distance>::infinity();
 };
 
-// Every elementary route whose reduced profit Σ_{i∈r} (p_i − π_i) − μ is at least `threshold`, the
-// shortest per target set, in increasing order of target set (bit t−1 = local target t).
+// An enumerated route: the shortest per target set (bit t−1 = local target t).
 struct EnumeratedRoute {
   std::uint64_t targets = 0;
   Distance length = 0.0;
@@ -43,10 +45,10 @@ struct RouteEnumeration {
   long long labels = 0;         // partial paths grown from both depots
 };
 
-// `target_duals` is π per local node (depots ignored), `fleet_dual` is μ. Needs at most 63 targets.
-RouteEnumeration enumerate_routes(const TopFormulation& formulation, const std::vector<double>& target_duals,
-                                  double fleet_dual, double threshold, const EnumerationOptions& options,
-                                  const Deadline& deadline);
+// Every elementary route whose reduced profit under `prices` is at least `threshold`. Needs at most
+// 63 targets.
+RouteEnumeration enumerate_routes(const TopFormulation& formulation, const RoutePrices& prices, double threshold,
+                                  const EnumerationOptions& options, const Deadline& deadline);
 
 struct RoutePacking {
   // Every route at or above the threshold was enumerated and the packing solved to optimality:
@@ -68,7 +70,20 @@ struct RoutePacking {
   nlohmann::json to_json() const;
 };
 
-// Needs a finite `bound` (with its duals) and at most 63 targets (a target set is a 64-bit mask).
+// The packing over every route whose reduced profit under `prices` is at least `threshold`.
+RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const RoutePrices& prices, double threshold,
+                                    Score target, PackingGoal goal, const EnumerationOptions& options,
+                                    const Deadline& deadline);
+
+// The thresholds, lowered so that LP noise never drops a route that belongs to a better solution.
+// From a score bound D: the routes of a solution scoring at least `target` (T − D, above).
+double score_threshold(const RouteBound& score_bound, Score target);
+// From a distance bound L (compute_distance_bound): the routes of a solution flying at most
+// `distance_limit` (with every route's reduced profit ≤ 0, each is ≥ −(distance_limit − L)).
+double distance_threshold(const RouteBound& distance_bound, Distance distance_limit);
+
+// With a score bound's dual point and score_threshold: needs a finite `bound` (with its duals) and
+// at most 63 targets (a target set is a 64-bit mask).
 RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const RouteBound& bound,
                                     Score target, PackingGoal goal, const EnumerationOptions& options,
                                     const Deadline& deadline);

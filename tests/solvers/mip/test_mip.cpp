@@ -65,7 +65,7 @@ TEST(Mip, MatchesOracleOnTinyRandomInstances) {
   Rng rng(424242);
   int closed = 0;
   int weighted = 0;
-  int by_enumeration = 0;
+  int by_routes = 0;
   for (int trial = 0; trial < 48; ++trial) {
     const Spec spec = random_spec(rng, 4 + static_cast<int>(rng.below(7)));
     closed += spec.closed ? 1 : 0;
@@ -73,15 +73,16 @@ TEST(Mip, MatchesOracleOnTinyRandomInstances) {
     const Instance instance = make_instance(spec);
     std::string method;
     expect_matches_oracle(instance, MipParams{}, trial, &method);
-    by_enumeration += method == "route-enumeration" ? 1 : 0;
+    by_routes += method == "route-enumeration" || method == "route-bound" ? 1 : 0;
     // Without the route bound, branch-and-cut on the arc model has to find the proof alone.
     MipParams arc_model_only;
     arc_model_only.route_bound = false;
     expect_matches_oracle(instance, arc_model_only, trial, &method);
-    EXPECT_NE(method, "route-enumeration");  // "branch-and-cut", or "none" with nothing reachable
+    EXPECT_TRUE(method == "branch-and-cut" || method == "none") << method;  // "none": nothing reachable
   }
-  // By default phase 2 is proven by route enumeration (branch-and-cut only when it gives up).
-  EXPECT_GT(by_enumeration, 40);
+  // By default phase 2 is proven by the distance route bound or route enumeration (branch-and-cut
+  // only when they give up).
+  EXPECT_GT(by_routes, 40);
   // The mix really contains both kinds of depots and of scores.
   EXPECT_GT(closed, 5);
   EXPECT_LT(closed, 43);

@@ -191,24 +191,24 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
 // Every elementary route with reduced profit >= threshold, the shortest per target set, by trying
 // every ordering of every target set on the instance's own matrix.
 std::map<std::uint64_t, Distance> brute_force_routes(const Instance& instance, const mip::TopFormulation& f,
-                                                     const std::vector<double>& duals, double mu, double threshold) {
+                                                     const mip::RoutePrices& prices, double threshold) {
   const int targets = f.num_targets();
   const auto d = [&](int a, int b) { return instance.distance(f.node_of[static_cast<std::size_t>(a)], f.node_of[static_cast<std::size_t>(b)]); };
   std::map<std::uint64_t, Distance> best;
   for (std::uint64_t set = 1; set < (std::uint64_t{1} << targets); ++set) {
     std::vector<int> order;
-    double reduced = -mu;
+    double collected = -prices.fleet;
     for (int t = 1; t <= targets; ++t) {
       if ((set >> (t - 1)) & 1U) {
         order.push_back(t);
-        reduced += static_cast<double>(f.score[static_cast<std::size_t>(t)]) - duals[static_cast<std::size_t>(t)];
+        collected += prices.profit[static_cast<std::size_t>(t)];
       }
     }
-    if (reduced < threshold) continue;
+    if (collected < threshold) continue;  // the length only lowers it
     do {
       Distance length = d(0, order.front()) + d(order.back(), f.end_node());
       for (std::size_t k = 1; k < order.size(); ++k) length += d(order[k - 1], order[k]);
-      if (length > f.range_limit) continue;
+      if (length > f.range_limit || collected - prices.length_weight * length < threshold) continue;
       auto [it, inserted] = best.try_emplace(set, length);
       if (!inserted) it->second = std::min(it->second, length);
     } while (std::next_permutation(order.begin(), order.end()));
@@ -255,9 +255,54 @@ TEST(RouteBound, BidirectionalPricingConvergesToTheSameBound) {
   EXPECT_GE(compared, 30);
 }
 
+TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt) {
+  // Phase 2's route LP: from the oracle's optimal solution, a lower bound on the distance of every
+  // solution with the optimal score; from its duals the enumeration at the oracle's distance finds
+  // a packing exactly that long; with and without the heuristic pricing rounds.
+  Rng rng(909);
+  int solved = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int size = 4 + static_cast<int>(rng.below(7));
+    const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
+    SolveContext context;
+    Rng dp_rng(context.seed);
+    context.rng = &dp_rng;
+    const SolveResult exact = make_exact_dp_solver({})->solve(instance, context);
+    const Objective best = objective(instance, exact.solution);
+    if (best.score == 0) continue;
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    const auto routes = mip::local_routes(f, instance, exact.solution);
+    for (const int heuristic : {8, 0}) {
+      RouteBoundOptions options;
+      options.heuristic_labels_per_node = heuristic;
+      const RouteBound lower = mip::compute_distance_bound(f, routes, best.score, options, Deadline());
+      ASSERT_TRUE(lower.converged && lower.distance) << "trial " << trial;
+      EXPECT_LE(lower.bound, best.distance + 1e-6) << "trial " << trial;
+      EXPECT_LE(lower.bound, lower.lp_value + 1e-6) << "trial " << trial;
+      // The bound is often exact on tiny instances; raising μ keeps the dual point feasible and
+      // lowers the bound by m·raise, leaving a gap that the enumeration has to close.
+      RouteBound loose = lower;
+      const double raise = 0.5 * best.distance / static_cast<double>(instance.uavs());
+      loose.fleet_dual += raise;
+      loose.bound -= static_cast<double>(instance.uavs()) * raise;
+      for (const RouteBound* dual_point : {&lower, static_cast<const RouteBound*>(&loose)}) {
+        const mip::RoutePacking shortest = mip::pack_enumerated_routes(
+            f, dual_point->prices(f), mip::distance_threshold(*dual_point, best.distance), best.score,
+            mip::PackingGoal::least_distance, {}, Deadline());
+        ASSERT_TRUE(shortest.complete && shortest.found) << "trial " << trial << ": " << shortest.stopped_by;
+        EXPECT_EQ(validated_score(instance, f, shortest.routes), best.score) << "trial " << trial;
+        EXPECT_NEAR(shortest.total_distance, best.distance, 1e-6) << "trial " << trial;
+      }
+      ++solved;
+    }
+  }
+  EXPECT_GE(solved, 50);
+}
+
 TEST(RouteEnumeration, ListsExactlyTheRoutesAboveTheThresholdShortestPerSet) {
   // Any duals will do (the listing does not need dual feasibility): drawn at random, with
-  // thresholds from "nearly every route" to "a handful", on Euclidean and stretched matrices.
+  // thresholds from "nearly every route" to "a handful", on Euclidean and stretched matrices; the
+  // route's length counts against it in half of the draws (the distance bound's prices).
   Rng rng(77);
   long long listed = 0;
   for (int trial = 0; trial < 60; ++trial) {
@@ -265,12 +310,20 @@ TEST(RouteEnumeration, ListsExactlyTheRoutesAboveTheThresholdShortestPerSet) {
     const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
     const mip::TopFormulation f = mip::build_formulation(instance);
     if (f.num_targets() == 0) continue;
-    std::vector<double> duals(static_cast<std::size_t>(f.end_node() + 1), 0.0);
-    for (int t = 1; t <= f.num_targets(); ++t) duals[static_cast<std::size_t>(t)] = 1.2 * rng.uniform() * static_cast<double>(f.score[static_cast<std::size_t>(t)]);
-    const double mu = rng.uniform() * 3.0;
-    const double threshold = -4.0 + 6.0 * rng.uniform();
-    const auto expected = brute_force_routes(instance, f, duals, mu, threshold);
-    const mip::RouteEnumeration got = mip::enumerate_routes(f, duals, mu, threshold, {}, Deadline());
+    mip::RoutePrices prices;
+    prices.profit.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+    prices.length_weight = (trial / 2) % 2 == 0 ? 0.0 : 1.0;
+    // With the length counted, profits and thresholds on the scale of the range, so that routes of
+    // a few targets can pay for their flight.
+    const bool by_length = prices.length_weight > 0.0;
+    for (int t = 1; t <= f.num_targets(); ++t) {
+      const double scale = by_length ? 0.4 * f.range_limit : static_cast<double>(f.score[static_cast<std::size_t>(t)]);
+      prices.profit[static_cast<std::size_t>(t)] = scale * (1.0 - 1.2 * rng.uniform());
+    }
+    prices.fleet = rng.uniform() * 3.0;
+    const double threshold = by_length ? f.range_limit * (-0.6 + 0.5 * rng.uniform()) : -4.0 + 6.0 * rng.uniform();
+    const auto expected = brute_force_routes(instance, f, prices, threshold);
+    const mip::RouteEnumeration got = mip::enumerate_routes(f, prices, threshold, {}, Deadline());
     ASSERT_TRUE(got.complete) << "trial " << trial << ": " << got.stopped_by;
     ASSERT_EQ(got.routes.size(), expected.size()) << "trial " << trial;
     for (const mip::EnumeratedRoute& route : got.routes) {
