@@ -611,7 +611,9 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   };
   if (distance_wanted && params_.route_bound && !context.deadline.expired()) {
     // The route LP of phase 2 (min distance, score at least the optimum) bounds the distance from
-    // below; it proves the incumbent, or its duals leave few routes for a shortest packing.
+    // below; it proves the incumbent, or its duals leave few routes for a shortest packing. Its
+    // threshold weighs the distance, so it usually leaves far fewer routes than the score bound's
+    // (p3.3.r: 2 231 against 140 215), which is tried only when this one has no bound.
     const Distance incumbent = distance_of(formulation, best.data());
     const Solution proven = mip::decode_solution(formulation, best.data());
     mip::RouteBoundOptions lower_options;
@@ -630,7 +632,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
           formulation, lower.prices(formulation), mip::distance_threshold(lower, incumbent), best_score,
           mip::PackingGoal::least_distance, enumeration_options,
           share_of_time_left(context.deadline, params_.route_bound_share));
-      details["distance_enumeration"] = packing.to_json();
+      details["distance_bound_enumeration"] = packing.to_json();
       std::vector<double> shortest;
       if (packing.complete && packing.found && packing.best_score == best_score &&
           mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
