@@ -597,6 +597,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   bool distance_by_enumeration = false;
   const bool distance_wanted = params_.distance_phase && score_proven && !best.empty();
   bool distance_enumerated = false;  // the distance bound's enumeration ran (complete or not)
+  double distance_lower = -std::numeric_limits<double>::infinity();  // the distance bound, when finite
   const char* distance_method = "branch-and-cut";
   const auto prove_distance = [&](const std::vector<double>& solution, long long nodes, double time_s, const char* method) {
     best = solution;
@@ -622,6 +623,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
         mip::compute_distance_bound(formulation, mip::local_routes(formulation, instance, proven), best_score, lower_options,
                                     share_of_time_left(context.deadline, params_.route_bound_share));
     details["distance_route_bound"] = lower.to_json();
+    if (std::isfinite(lower.bound)) distance_lower = lower.bound;
     if (std::isfinite(lower.bound) && lower.bound >= incumbent - kDistanceCutoffIncrement) {
       prove_distance(best, 0, lower.time_s, "route-bound");
     } else if (std::isfinite(lower.bound) && params_.route_enumeration && !context.deadline.expired()) {
@@ -686,6 +688,10 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
       if (!distance_phase.best.empty() && score_of(formulation, distance_phase.best) == best_score &&
           distance_of(formulation, distance_phase.best.data()) <= distance_of(formulation, best.data())) {
         best = distance_phase.best;
+      }
+      // The distance bound stays valid beside CBC's (often far weaker) one: report the better.
+      if (!distance_phase.proven && std::isfinite(distance_lower)) {
+        distance_phase.bound = std::max(distance_phase.bound, distance_lower);
       }
     }
   }

@@ -2,7 +2,8 @@
 // model's LP, independent of the starting ng-neighbourhoods and of bidirectional pricing once
 // elementary, and still valid when it is cut short. Route enumeration: lists exactly the routes a
 // brute force finds above a threshold; from the bound's duals it finds an optimal solution when
-// asked for the optimum, and nothing when asked for more.
+// asked for the optimum, and nothing when asked for more. The distance bound of phase 2: never above
+// the shortest optimal distance, and its enumeration finds that distance.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
