@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <queue>
-#include <set>
 #include <utility>
 
 #include <CoinPackedMatrix.hpp>
@@ -423,11 +423,22 @@ class Master {
     lp_.setHintParam(OsiDoDualInResolve, false, OsiHintDo);
   }
 
-  // Adds the route unless the master has one with the same targets; true when added.
+  // Adds the route unless the master has one with the same targets; true when added. For the
+  // distance bound a shorter ordering of a set it has replaces that column's route and cost.
   bool add(const std::vector<int>& route) {
     std::vector<int> key = route;
     std::sort(key.begin(), key.end());
-    if (route.empty() || !keys_.insert(key).second) return false;
+    if (route.empty()) return false;
+    const auto [known, inserted] = column_of_.try_emplace(key, static_cast<int>(routes_.size()));
+    if (!inserted) {
+      if (!distance_) return false;
+      const Distance length = route_length(route);
+      const int column = known->second;
+      if (!(length < lp_.getObjCoefficients()[column] - kImprovingProfit)) return false;
+      lp_.setObjCoeff(column, length);
+      routes_[static_cast<std::size_t>(column)] = route;
+      return true;
+    }
     CoinPackedVector column;
     double score = 0.0;
     for (std::size_t k = 0; k < key.size();) {
@@ -469,11 +480,13 @@ class Master {
     }
     if (doomed.empty()) return;
     lp_.deleteCols(static_cast<int>(doomed.size()), doomed.data());
-    for (auto it = doomed.rbegin(); it != doomed.rend(); ++it) {
-      std::vector<int> key = routes_[static_cast<std::size_t>(*it)];
+    for (auto it = doomed.rbegin(); it != doomed.rend(); ++it) routes_.erase(routes_.begin() + *it);
+    // The columns after each dropped one moved down.
+    column_of_.clear();
+    for (std::size_t c = 0; c < routes_.size(); ++c) {
+      std::vector<int> key = routes_[c];
       std::sort(key.begin(), key.end());
-      keys_.erase(key);
-      routes_.erase(routes_.begin() + *it);
+      column_of_.emplace(std::move(key), static_cast<int>(c));
     }
   }
   // Routes the LP solution uses.
@@ -503,7 +516,7 @@ class Master {
   bool distance_;
   std::vector<Distance> length_;  // arc lengths by (tail, head); +infinity where there is no arc
   OsiClpSolverInterface lp_;
-  std::set<std::vector<int>> keys_;
+  std::map<std::vector<int>, int> column_of_;  // target multiset -> column
   std::vector<std::vector<int>> routes_;
   bool solved_once_ = false;
 };

@@ -262,6 +262,7 @@ TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt
   // a packing exactly that long; with and without the heuristic pricing rounds.
   Rng rng(909);
   int solved = 0;
+  int compared = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const int size = 4 + static_cast<int>(rng.below(7));
     const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
@@ -280,6 +281,16 @@ TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt
       ASSERT_TRUE(lower.converged && lower.distance) << "trial " << trial;
       EXPECT_LE(lower.bound, best.distance + 1e-6) << "trial " << trial;
       EXPECT_LE(lower.bound, lower.lp_value + 1e-6) << "trial " << trial;
+      if (heuristic == 0) {
+        // Forward-only labelling prices the same LP: the same elementary value.
+        RouteBoundOptions forward_only = options;
+        forward_only.bidirectional = false;
+        const RouteBound one_way = mip::compute_distance_bound(f, routes, best.score, forward_only, Deadline());
+        if (lower.elementary && one_way.elementary) {
+          EXPECT_NEAR(lower.lp_value, one_way.lp_value, 1e-6) << "trial " << trial;
+          ++compared;
+        }
+      }
       // The bound is often exact on tiny instances; raising μ keeps the dual point feasible and
       // lowers the bound by m·raise, leaving a gap that the enumeration has to close.
       RouteBound loose = lower;
@@ -298,6 +309,7 @@ TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt
     }
   }
   EXPECT_GE(solved, 50);
+  EXPECT_GE(compared, 20);
 }
 
 TEST(RouteEnumeration, ListsExactlyTheRoutesAboveTheThresholdShortestPerSet) {
