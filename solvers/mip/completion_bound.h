@@ -68,6 +68,26 @@ class CompletionBound {
 // from the end depot (it still has to be reached from the start).
 enum class PathSide { from_start, to_end };
 
+// The formulation seen from one side: the depot a path grows from, the one it still has to reach,
+// the arcs it grows along (out of its node from the start, into it back from the end) and the
+// shortest way from a node to the depot still to reach.
+struct PathDirection {
+  PathDirection(const TopFormulation& f, PathSide side)
+      : forward(side == PathSide::from_start),
+        depot(forward ? 0 : f.end_node()),
+        other_depot(forward ? f.end_node() : 0),
+        arcs_on(forward ? f.arcs_out : f.arcs_in),
+        to_other_depot(forward ? f.to_end : f.from_start) {}
+  // The node a path reaches over `arc`.
+  int next(const Arc& arc) const { return forward ? arc.head : arc.tail; }
+
+  bool forward;
+  int depot;
+  int other_depot;
+  const std::vector<std::vector<int>>& arcs_on;
+  const std::vector<Distance>& to_other_depot;
+};
+
 // A second, usually much tighter, bound: the best reduced profit over *all* walks between a node
 // and the depot the path still has to reach, within the length left, elementary or not, by
 // dynamic programming over the length in B buckets of width Δ. Arc lengths are rounded down to
@@ -92,9 +112,8 @@ class WalkBound {
     std::vector<int> rounded(f.arcs.size());
     for (std::size_t a = 0; a < f.arcs.size(); ++a) rounded[a] = static_cast<int>(std::floor(f.arcs[a].length / width_));
     // The walk continues from v over its arcs out (towards the end) or in (back to the start).
-    const bool forward = side == PathSide::from_start;
-    const int goal = forward ? f.end_node() : 0;
-    const auto& arcs_on = forward ? f.arcs_out : f.arcs_in;
+    const PathDirection direction(f, side);
+    const int goal = direction.other_depot;
     for (int b = 0; b < buckets_; ++b) {
       // Within a bucket, zero-length arcs chain: relax until nothing changes (a gaining cycle of
       // them would never stop, so after `nodes` passes the bound gives up).
@@ -103,11 +122,11 @@ class WalkBound {
         for (int v = 0; v < nodes_; ++v) {
           if (v == goal) continue;
           double value = kNone;
-          for (int a : arcs_on[static_cast<std::size_t>(v)]) {
+          for (int a : direction.arcs_on[static_cast<std::size_t>(v)]) {
             const int left = b - rounded[static_cast<std::size_t>(a)];
             if (left < 0) continue;
             const Arc& arc = f.arcs[static_cast<std::size_t>(a)];
-            const int next = forward ? arc.head : arc.tail;
+            const int next = direction.next(arc);
             if (next == goal) {
               value = std::max(value, 0.0);
             } else {

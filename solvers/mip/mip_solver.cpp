@@ -594,14 +594,14 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   // Phase 2: the shortest set of routes with the proven score.
   PhaseOutcome distance_phase;
   bool distance_skipped_for_time = false;
-  bool distance_by_enumeration = false;
+  bool distance_by_routes = false;
   const bool distance_wanted = params_.distance_phase && score_proven && !best.empty();
   bool distance_enumerated = false;  // the distance bound's enumeration ran (complete or not)
   double distance_lower = -std::numeric_limits<double>::infinity();  // the distance bound, when finite
   const char* distance_method = "branch-and-cut";
   const auto prove_distance = [&](const std::vector<double>& solution, long long nodes, double time_s, const char* method) {
     best = solution;
-    distance_by_enumeration = true;
+    distance_by_routes = true;
     distance_method = method;
     distance_phase.ran = true;
     distance_phase.proven = true;
@@ -610,18 +610,30 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     distance_phase.nodes = nodes;
     distance_phase.time_s = time_s;
   };
+  // A complete least-distance packing at the optimal score, no longer than `limit`, is the phase-2
+  // optimum (its routes were enumerated, so they fit the range).
+  const auto accept_packing = [&](const mip::RoutePacking& packing, Distance limit, double time_s) {
+    std::vector<double> shortest;
+    if (packing.complete && packing.found && packing.best_score == best_score &&
+        mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
+        distance_of(formulation, shortest.data()) <= limit + kDistanceCutoffIncrement) {
+      prove_distance(shortest, packing.nodes, time_s, "route-enumeration");
+    }
+  };
+  // The proven solution's routes start both column generations below.
+  const auto proven_routes = [&] {
+    return mip::local_routes(formulation, instance, mip::decode_solution(formulation, best.data()));
+  };
   if (distance_wanted && params_.route_bound && !context.deadline.expired()) {
     // The route LP of phase 2 (min distance, score at least the optimum) bounds the distance from
     // below; it proves the incumbent, or its duals leave few routes for a shortest packing. Its
     // threshold weighs the distance, so it usually leaves far fewer routes than the score bound's
     // (p3.3.r: 2 231 against 140 215), which is tried only when this one has no bound.
     const Distance incumbent = distance_of(formulation, best.data());
-    const Solution proven = mip::decode_solution(formulation, best.data());
     mip::RouteBoundOptions lower_options;
     lower_options.stop_above = incumbent - kDistanceCutoffIncrement;
-    const mip::RouteBound lower =
-        mip::compute_distance_bound(formulation, mip::local_routes(formulation, instance, proven), best_score, lower_options,
-                                    share_of_time_left(context.deadline, params_.route_bound_share));
+    const mip::RouteBound lower = mip::compute_distance_bound(formulation, proven_routes(), best_score, lower_options,
+                                                              share_of_time_left(context.deadline, params_.route_bound_share));
     details["distance_route_bound"] = lower.to_json();
     if (std::isfinite(lower.bound)) distance_lower = lower.bound;
     if (std::isfinite(lower.bound) && lower.bound >= incumbent - kDistanceCutoffIncrement) {
@@ -635,24 +647,17 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
           mip::PackingGoal::least_distance, enumeration_options,
           share_of_time_left(context.deadline, params_.route_bound_share));
       details["distance_bound_enumeration"] = packing.to_json();
-      std::vector<double> shortest;
-      if (packing.complete && packing.found && packing.best_score == best_score &&
-          mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
-          distance_of(formulation, shortest.data()) <= incumbent + kDistanceCutoffIncrement) {
-        prove_distance(shortest, packing.nodes, lower.time_s + packing.time_s, "route-enumeration");
-      }
+      accept_packing(packing, incumbent, lower.time_s + packing.time_s);
     }
   }
-  if (distance_wanted && !distance_by_enumeration && !distance_enumerated && params_.route_enumeration &&
+  if (distance_wanted && !distance_by_routes && !distance_enumerated && params_.route_enumeration &&
       route_bound_kept && std::isfinite(route_bound_kept->bound) && !context.deadline.expired()) {
     // Every solution with the optimal score is made of routes above the threshold for that score:
     // the shortest packing of them is the proven phase-2 optimum. The threshold is tighter, and the
     // routes fewer, with the converged LP's duals: column generation that stopped early for the
     // score proof goes on here, from the proven solution's routes.
     if (route_bound_kept->reached_stop_below) {
-      const Solution proven = mip::decode_solution(formulation, best.data());
-      const mip::RouteBound converged = mip::compute_route_bound(formulation, mip::local_routes(formulation, instance, proven),
-                                                                 mip::RouteBoundOptions{},
+      const mip::RouteBound converged = mip::compute_route_bound(formulation, proven_routes(), mip::RouteBoundOptions{},
                                                                  share_of_time_left(context.deadline, params_.route_bound_share));
       details["route_bound_distance_phase"] = converged.to_json();
       if (std::isfinite(converged.bound)) route_bound_kept = converged;
@@ -661,14 +666,9 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
         mip::pack_enumerated_routes(formulation, *route_bound_kept, best_score, mip::PackingGoal::least_distance,
                                     mip::EnumerationOptions{}, share_of_time_left(context.deadline, params_.route_bound_share));
     details["distance_enumeration"] = packing.to_json();
-    std::vector<double> shortest;
-    if (packing.complete && packing.found && packing.best_score == best_score &&
-        mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
-        distance_of(formulation, shortest.data()) <= distance_of(formulation, best.data()) + kDistanceCutoffIncrement) {
-      prove_distance(shortest, packing.nodes, packing.time_s, "route-enumeration");
-    }
+    accept_packing(packing, distance_of(formulation, best.data()), packing.time_s);
   }
-  if (distance_wanted && !distance_by_enumeration) {
+  if (distance_wanted && !distance_by_routes) {
     if (context.deadline.expired()) {
       distance_skipped_for_time = true;
     } else {

@@ -200,14 +200,12 @@ struct Labelling {
 Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit, double mu,
                       double length_weight, const std::vector<char>& candidate, PathSide side, Distance max_length,
                       int labels_per_node, long long label_limit, const Deadline& deadline, ImprovingRoutes& found) {
-  const bool forward = side == PathSide::from_start;
+  const PathDirection direction(f, side);
+  const auto& to_other_depot = direction.to_other_depot;
   const int end = f.end_node();
-  const int depot = forward ? 0 : end;
-  const int other_depot = forward ? end : 0;
-  const auto& arcs_on = forward ? f.arcs_out : f.arcs_in;
-  const auto& to_other_depot = forward ? f.to_end : f.from_start;
   const ProspectBound prospect(f, profit, candidate, side);
-  const std::vector<Distance> closing = closing_lengths(f);
+  // Only start labels close into routes (over their arc into the end depot).
+  const std::vector<Distance> closing = direction.forward ? closing_lengths(f) : std::vector<Distance>{};
 
   Labelling result;
   std::vector<Label>& labels = result.labels;
@@ -222,7 +220,7 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
   std::vector<std::vector<Live>> live(static_cast<std::size_t>(end + 1));
   using Entry = std::pair<Distance, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  labels.push_back(Label{depot, -1, 0.0, 0.0, 0});
+  labels.push_back(Label{direction.depot, -1, 0.0, 0.0, 0});
   result.dead.push_back(0);
   queue.emplace(0.0, 0);
 
@@ -235,8 +233,9 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
     queue.pop();
     if (result.dead[static_cast<std::size_t>(index)]) continue;
     const Label label = labels[static_cast<std::size_t>(index)];
-    if (forward && label.node != depot && label.length + closing[static_cast<std::size_t>(label.node)] <= f.range_limit) {
-      found.offer(label.profit - length_weight * (label.length + closing[static_cast<std::size_t>(label.node)]) - mu, index, -1);
+    if (direction.forward && label.node != direction.depot) {
+      const Distance closed = label.length + closing[static_cast<std::size_t>(label.node)];
+      if (closed <= f.range_limit) found.offer(label.profit - length_weight * closed - mu, index, -1);
     }
     // Nothing beyond this label can beat the best route so far (nor be improving): it is not
     // extended, and not joined either (it stays in `live`, where it still dominates).
@@ -246,10 +245,10 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       result.dead[static_cast<std::size_t>(index)] = 1;
       continue;
     }
-    for (int arc_index : arcs_on[static_cast<std::size_t>(label.node)]) {
+    for (int arc_index : direction.arcs_on[static_cast<std::size_t>(label.node)]) {
       const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
-      const int next = forward ? arc.head : arc.tail;
-      if (next == other_depot || !candidate[static_cast<std::size_t>(next)]) continue;
+      const int next = direction.next(arc);
+      if (next == direction.other_depot || !candidate[static_cast<std::size_t>(next)]) continue;
       if (ng.forbids(label.node, label.memory, next)) continue;
       const Distance length = label.length + arc.length;
       if (length > max_length || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;

@@ -68,25 +68,21 @@ struct HalfPaths {
 HalfPaths grow_half_paths(const TopFormulation& f, PathSide side, const RoutePrices& prices, double threshold,
                           Distance half, long long label_limit, const Deadline& deadline) {
   const std::vector<double>& profit = prices.profit;
-  const bool forward = side == PathSide::from_start;
-  const int end = f.end_node();
-  const int depot = forward ? 0 : end;
-  const int other_depot = forward ? end : 0;
-  const auto& arcs_on = forward ? f.arcs_out : f.arcs_in;
-  const auto& to_other_depot = forward ? f.to_end : f.from_start;
-  const ProspectBound prospect(f, profit, std::vector<char>(static_cast<std::size_t>(end + 1), 1), side);
+  const PathDirection direction(f, side);
+  const auto& to_other_depot = direction.to_other_depot;
+  const ProspectBound prospect(f, profit, std::vector<char>(static_cast<std::size_t>(f.end_node() + 1), 1), side);
   HalfPaths result;
   std::vector<HalfPath>& paths = result.paths;
-  paths.push_back(HalfPath{depot, -1, 0, 0.0, 0.0});
+  paths.push_back(HalfPath{direction.depot, -1, 0, 0.0, 0.0});
   std::vector<int> level{0};
   while (!level.empty()) {
     std::unordered_map<SetAndNode, int, SetAndNodeHash> next_level;
     for (const int index : level) {
       const HalfPath here = paths[static_cast<std::size_t>(index)];
-      for (const int arc_index : arcs_on[static_cast<std::size_t>(here.node)]) {
+      for (const int arc_index : direction.arcs_on[static_cast<std::size_t>(here.node)]) {
         const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
-        const int next = forward ? arc.head : arc.tail;
-        if (next == other_depot || (here.visited & bit(next)) != 0) continue;
+        const int next = direction.next(arc);
+        if (next == direction.other_depot || (here.visited & bit(next)) != 0) continue;
         const Distance length = here.length + arc.length;
         if (length > half || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
         const double collected = here.profit + profit[static_cast<std::size_t>(next)];
