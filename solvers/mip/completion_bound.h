@@ -189,6 +189,22 @@ class ProspectBound {
   WalkBound walk_;
 };
 
+// The targets, in flying order, of a path grown from the start joined to one grown back from the
+// end (none when `to_end` < 0). Each path is a chain of `parent` indices back to its depot, the
+// entry at index 0.
+template <class Path>
+std::vector<int> joined_route(const std::vector<Path>& starts, int from_start, const std::vector<Path>& ends, int to_end) {
+  std::vector<int> route;
+  for (int at = from_start; at > 0; at = starts[static_cast<std::size_t>(at)].parent) {
+    route.push_back(starts[static_cast<std::size_t>(at)].node);
+  }
+  std::reverse(route.begin(), route.end());
+  for (int at = to_end; at > 0; at = ends[static_cast<std::size_t>(at)].parent) {
+    route.push_back(ends[static_cast<std::size_t>(at)].node);
+  }
+  return route;
+}
+
 // Per local node, the length of its arc into the end depot (+infinity: none).
 inline std::vector<Distance> closing_lengths(const TopFormulation& f) {
   std::vector<Distance> closing(static_cast<std::size_t>(f.end_node() + 1), std::numeric_limits<Distance>::infinity());

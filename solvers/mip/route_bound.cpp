@@ -380,15 +380,7 @@ Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vect
   result.complete = !starts.truncated;
   result.best = found.best();
   for (const auto& route : found.best_first()) {
-    std::vector<int> targets;
-    for (int at = route.from_start; at > 0; at = starts.labels[static_cast<std::size_t>(at)].parent) {
-      targets.push_back(starts.labels[static_cast<std::size_t>(at)].node);
-    }
-    std::reverse(targets.begin(), targets.end());
-    for (int at = route.to_end; at > 0; at = ends.labels[static_cast<std::size_t>(at)].parent) {
-      targets.push_back(ends.labels[static_cast<std::size_t>(at)].node);
-    }
-    result.routes.push_back(std::move(targets));
+    result.routes.push_back(joined_route(starts.labels, route.from_start, ends.labels, route.to_end));
   }
   return result;
 }

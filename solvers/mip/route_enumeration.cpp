@@ -46,16 +46,6 @@ struct SetAndNodeHash {
 
 TargetSet bit(int target) { return TargetSet{1} << (target - 1); }
 
-// The targets of a half path, from its depot outwards.
-std::vector<int> targets_of(const std::vector<HalfPath>& paths, int last) {
-  std::vector<int> route;
-  for (int at = last; at > 0; at = paths[static_cast<std::size_t>(at)].parent) {
-    route.push_back(paths[static_cast<std::size_t>(at)].node);
-  }
-  std::reverse(route.begin(), route.end());
-  return route;
-}
-
 // Every elementary path from one depot at most `half` long that can still be completed into a
 // route of reduced profit >= threshold (by the prospect bound), the shortest per (target set,
 // end target); index 0 is the depot itself. Grown level by level (a level = paths through the
@@ -203,12 +193,8 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& pr
   }
   result.routes.reserve(shortest_route.size());
   for (const auto& [visited, joined] : shortest_route) {
-    EnumeratedRoute route{visited, joined.length, targets_of(starts.paths, joined.from_start)};
-    if (joined.to_end >= 0) {
-      const std::vector<int> rest = targets_of(ends.paths, joined.to_end);
-      route.route.insert(route.route.end(), rest.rbegin(), rest.rend());
-    }
-    result.routes.push_back(std::move(route));
+    result.routes.push_back(
+        EnumeratedRoute{visited, joined.length, joined_route(starts.paths, joined.from_start, ends.paths, joined.to_end)});
   }
   std::sort(result.routes.begin(), result.routes.end(), [](const auto& a, const auto& b) { return a.targets < b.targets; });
   result.complete = true;
