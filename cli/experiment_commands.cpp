@@ -17,6 +17,7 @@
 #include "experiments/output_batch.h"
 #include "experiments/readings.h"
 #include "experiments/reproduce.h"
+#include "experiments/run.h"
 #include "experiments/shard_manifest.h"
 #include "reports/atomic_file.h"
 #include "reports/output_paths.h"
@@ -114,6 +115,9 @@ int run_reproduce(ReproduceArgs& args) {
     apply_reading(reading, args.options.solver_options, args.options.distances);
     args.options.reading = args.paper_reading + " (" + reading.command_line() + ")";
   }
+  std::vector<std::string> solvers = {"nn", "mmas"};
+  solvers.insert(solvers.end(), args.options.extra_solvers.begin(), args.options.extra_solvers.end());
+  check_solvers(solvers, args.options.solver_options);
   std::vector<std::string> files = {"runs.csv", "index.html"};
   for (int table : args.options.tables) {
     files.push_back("table" + std::to_string(table) + ".md");
@@ -246,6 +250,7 @@ int run_benchmark(BenchmarkArgs& args) {
   options.threads = args.run.threads;
   options.solver_options = args.run.options();
   options.stop_flag = install_interrupt_handler();
+  check_solvers({options.solver}, options.solver_options);
   const OutputFolder folder(args.out, kBenchmarkFiles, {});
   // shard.json goes first and says "running" until the shard ends, so that a shard killed on the way
   // (a cluster's time limit, say) cannot pass for a finished one.

@@ -34,6 +34,7 @@ std::vector<BenchmarkRun> run_chao_benchmark(const BenchmarkOptions& options, co
                                              std::vector<BenchmarkFailure>* failures) {
   if (options.runs < 1) throw std::invalid_argument("--runs must be at least 1");
   if (options.threads < 1) throw std::invalid_argument("--threads must be at least 1");
+  check_solvers({options.solver}, options.solver_options);
   const ChaoCatalogue catalogue = load_chao_catalogue(options.data_dir);
   std::map<std::string, int> order;
   for (std::size_t k = 0; k < catalogue.entries.size(); ++k) order[catalogue.entries[k].name] = static_cast<int>(k);

@@ -26,6 +26,7 @@ double integral_bound(double bound) { return std::floor(bound + 1e-6); }
 CompareReport run_compare(const CompareOptions& options, const CompareProgress& progress) {
   if (options.samples < 1) throw std::invalid_argument("--samples must be at least 1");
   if (options.solvers.empty()) throw std::invalid_argument("--solvers names no solver");
+  check_solvers(options.solvers, options.solver_options);
   if (!options.load.subsample) throw std::invalid_argument("compare needs --subsample K");
 
   std::vector<Seed> seeds;  // of this shard

@@ -120,6 +120,7 @@ std::string reproduce_paper(const ReproduceOptions& options, const std::string& 
   for (const auto& extra : options.extra_solvers) {
     if (std::find(solvers.begin(), solvers.end(), extra) == solvers.end()) solvers.push_back(extra);
   }
+  check_solvers(solvers, solver_options);
   std::vector<Job> jobs;
   for (int number : options.tables) {
     const PaperTable& table = paper_table(number);

@@ -14,6 +14,10 @@ ClaimedSolution claim_of(const Instance& instance, const Solution& solution) {
   return result;
 }
 
+void check_solvers(const std::vector<std::string>& names, const SolverOptions& options) {
+  for (const std::string& name : names) make_solver(name, options);
+}
+
 ValidatedRun run_validated(const Instance& instance, const SolverOptions& options, const RunSpec& spec) {
   if (spec.threads < 1) throw std::invalid_argument("--threads must be at least 1");
   auto solver = make_solver(spec.solver, options);

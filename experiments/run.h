@@ -52,4 +52,9 @@ ClaimedSolution claim_of(const Instance& instance, const Solution& solution);
 
 ValidatedRun run_validated(const Instance& instance, const SolverOptions& options, const RunSpec& spec);
 
+// Makes each named solver once and drops it: throws std::invalid_argument for an unknown name or
+// parameters out of range. Experiments call it before their output folder exists, so a typo fails
+// at once instead of after hours of runs, and leaves nothing behind.
+void check_solvers(const std::vector<std::string>& names, const SolverOptions& options);
+
 }  // namespace uavcover

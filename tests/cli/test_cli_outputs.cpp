@@ -366,5 +366,23 @@ TEST(CliInterrupt, ACompareStoppedBySigintExits130AndMarksItsRuns) {
   EXPECT_NE(read_text(dir / "c.svg").find("INTERRUPTED"), std::string::npos);
 }
 
+// A misspelt solver failed only after the runs (reproduce ran 10 of them, benchmark chao all 54 of
+// set 1) and left a folder holding only its lock file: it must fail before anything runs or exists.
+TEST(CliExperimentOutputs, UnknownSolverFailsBeforeAnyRunAndLeavesNoFolder) {
+  TempFolder dir;
+  const std::string out = quoted(dir / "out");
+  for (const std::string& command :
+       {"reproduce --solvers mmas-lz --runs 1 --out " + out, "benchmark chao --solver mmas-lz --sets 1 --out " + out,
+        "compare gen:uniform:12:1 -m 2 -r CD --samples 1 --solvers nn,mmas-lz --csv " + quoted(dir / "out.csv")}) {
+    SCOPED_TRACE(command);
+    const CliResult result = run_cli(command + " --quiet", dir);
+    EXPECT_EQ(result.status, 2) << result.err;
+    EXPECT_EQ(line_count(result.err), 1) << result.err;
+    EXPECT_NE(result.err.find("unknown solver 'mmas-lz'"), std::string::npos) << result.err;
+    EXPECT_FALSE(fs::exists(dir / "out")) << "left behind: " << (dir / "out");
+    EXPECT_FALSE(fs::exists(dir / "out.csv"));
+  }
+}
+
 }  // namespace
 }  // namespace uavcover
