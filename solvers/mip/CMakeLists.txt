@@ -5,4 +5,3 @@ target_sources(uavcover_solvers PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/route_enumeration.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/top_cuts.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/top_formulation.cpp)
-target_link_libraries(uavcover_solvers PUBLIC PkgConfig::COIN)

@@ -37,15 +37,12 @@
 #include "solvers/nn/nn_solver.h"
 #include "solvers/reachability.h"
 #include "solvers/registry.h"
+#include "solvers/routes/cbc_run.h"
 
 namespace uavcover {
 namespace {
 
 using mip::TopFormulation;
-
-// Phase 2 accepts a new incumbent only when it is shorter by this much (CBC's default, 1e-5, is
-// coarser than the 1e-6 to which phase 2's distances are promised).
-constexpr double kDistanceCutoffIncrement = 1e-7;
 
 // What one CBC run (one phase) ended with.
 struct PhaseOutcome {
@@ -182,16 +179,14 @@ PhaseOutcome run_phase(const OsiClpSolverInterface& lp, const PhaseSetup& setup)
   PhaseOutcome outcome;
   outcome.ran = true;
   const auto started = std::chrono::steady_clock::now();
-  const int log_level = setup.params->log ? 1 : 0;
 
-  CbcModel model(lp);
-  model.setLogLevel(log_level);
-  model.messageHandler()->setLogLevel(log_level);
-  model.solver()->messageHandler()->setLogLevel(log_level);
-  model.setNumberThreads(0);
-  limit_cbc_time(model, *setup.deadline);
-  model.setNumberBeforeTrust(10);
-  if (setup.cutoff_increment > 0.0) model.setCutoffIncrement(setup.cutoff_increment);
+  CbcSettings settings;
+  settings.log = setup.params->log;
+  settings.number_before_trust = 10;
+  settings.cutoff_increment = setup.cutoff_increment;
+  settings.report = setup.report;
+  CbcRun run(lp, *setup.deadline, settings);
+  CbcModel& model = run.model();
 
   // Solutions must pass our generator (route lengths, connectivity) before CBC accepts them.
   OsiBabSolver characteristics;
@@ -215,34 +210,19 @@ PhaseOutcome run_phase(const OsiClpSolverInterface& lp, const PhaseSetup& setup)
   CbcRounding rounding(model);
   model.addHeuristic(&rounding);
 
-  CbcDeadlineHandler handler(setup.deadline, setup.report);
-  model.passInEventHandler(&handler);
-
-  if (setup.start != nullptr) {
-    model.setBestSolution(setup.start->data(), static_cast<int>(setup.start->size()),
-                          setup.start_objective, true);
-  }
+  if (setup.start != nullptr) run.set_start(*setup.start, setup.start_objective);
   // CBC's bound means something only once it has solved the root LP: a root LP cut short by the
   // deadline leaves no bound at all (CBC would report its incumbent as the best possible).
   bool root_solved = false;
-  bool tree_lp_cut = false;  // the deadline stopped an LP inside the tree: CBC's bound is void
   if (!setup.deadline->expired()) {
     // A cold root LP on a large model takes longer than any limit: it runs under the deadline.
-    auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver());
-    if (clp != nullptr) {
-      solve_lp_within(*clp, *setup.deadline, [&model] { model.initialSolve(); });
-    } else {
-      model.initialSolve();
-    }
-    root_solved = model.solver()->isProvenOptimal() && !setup.deadline->expired();
-    if (root_solved || model.solver()->isProvenPrimalInfeasible()) {
-      const TreeLpWatch watch(model, *setup.deadline);
-      model.branchAndBound();
-      tree_lp_cut = watch.fired();
-    }
+    root_solved = run.solve_root();
+    if (root_solved || model.solver()->isProvenPrimalInfeasible()) run.branch_and_bound();
   }
+  // The deadline stopped an LP inside the tree: CBC's bound is void.
+  const bool tree_lp_cut = run.tree_lp_cut();
 
-  outcome.stopped = setup.deadline->expired() || model.isSecondsLimitReached() || model.status() != 0;
+  outcome.stopped = run.stopped();
   outcome.proven = model.isProvenOptimal() && !outcome.stopped;
   if (model.bestSolution() != nullptr) {
     outcome.best.assign(model.bestSolution(), model.bestSolution() + lp.getNumCols());
@@ -501,7 +481,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
 
   // The route bound caps the score before branch-and-cut starts.
   Score score_cap = reachable_score;
-  std::optional<mip::RouteBound> route_bound_kept;  // its duals also serve phase 2
+  std::optional<mip::ScoreBound> route_bound_kept;  // its duals also serve phase 2
   if (params_.route_bound && !context.deadline.expired()) {
     mip::RouteBoundOptions bound_options;
     if (have_start) {
@@ -510,9 +490,9 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
       const double next_step = static_cast<double>(start_score + granularity);
       bound_options.stop_below = next_step - 2e-6 * std::max(1.0, next_step);
     }
-    route_bound_kept = mip::compute_route_bound(formulation, mip::local_routes(formulation, instance, warm), bound_options,
+    route_bound_kept = mip::compute_score_bound(formulation, mip::local_routes(formulation, instance, warm), bound_options,
                                                 share_of_time_left(context.deadline, params_.route_bound_share));
-    const mip::RouteBound& route_bound = *route_bound_kept;
+    const mip::ScoreBound& route_bound = *route_bound_kept;
     details["route_bound"] = route_bound.to_json();
     if (std::isfinite(route_bound.bound)) {
       const Score rounded = round_score_bound(route_bound.bound, granularity);
@@ -653,7 +633,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     const Distance incumbent = distance_of(formulation, best.data());
     mip::RouteBoundOptions lower_options;
     lower_options.stop_above = incumbent - kDistanceCutoffIncrement;
-    const mip::RouteBound lower = mip::compute_distance_bound(formulation, proven_routes(), best_score, lower_options,
+    const mip::DistanceBound lower = mip::compute_distance_bound(formulation, proven_routes(), best_score, lower_options,
                                                               share_of_time_left(context.deadline, params_.route_bound_share));
     details["distance_route_bound"] = lower.to_json();
     if (std::isfinite(lower.bound)) distance_lower = lower.bound;
@@ -677,8 +657,8 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     // the shortest packing of them is the proven phase-2 optimum. The threshold is tighter, and the
     // routes fewer, with the converged LP's duals: column generation that stopped early for the
     // score proof goes on here, from the proven solution's routes.
-    if (route_bound_kept->reached_stop_below) {
-      const mip::RouteBound converged = mip::compute_route_bound(formulation, proven_routes(), mip::RouteBoundOptions{},
+    if (route_bound_kept->reached_stop) {
+      const mip::ScoreBound converged = mip::compute_score_bound(formulation, proven_routes(), mip::RouteBoundOptions{},
                                                                  share_of_time_left(context.deadline, params_.route_bound_share));
       details["route_bound_distance_phase"] = converged.to_json();
       if (std::isfinite(converged.bound)) route_bound_kept = converged;

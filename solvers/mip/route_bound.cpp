@@ -12,13 +12,9 @@
 #include <queue>
 #include <utility>
 
-#include <CoinPackedMatrix.hpp>
-#include <CoinPackedVector.hpp>
-#include <OsiClpSolverInterface.hpp>
-
 #include "solvers/flat_index.h"
-#include "solvers/lp_deadline.h"
 #include "solvers/mip/completion_bound.h"
+#include "solvers/routes/route_model.h"
 
 namespace uavcover::mip {
 namespace {
@@ -393,79 +389,108 @@ bool is_elementary(const std::vector<int>& route) {
   return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
 
-// The restricted master: one column per route, rows for the targets (<= 1) and the fleet (<= m).
-// Clp minimises: a column's cost is minus its score for the score bound; for the distance bound
-// it is the route's length, and one more row asks for a score of at least `min_score`.
+// The score bound's policy: max Σ_r p(r) λ_r, whose duals bound the score from above; the bound
+// falls as pricing goes on.
+struct ScorePolicy {
+  using Bound = ScoreBound;
+  // Pricing ignores the length: any order of a route's targets costs the same.
+  static constexpr double kLengthWeight = 0.0;
+  static constexpr double kStartBound = kInfinity;
+
+  RouteModel::Shape shape(const TopFormulation& f) const {
+    RouteModel::Shape shape;
+    shape.targets = f.num_targets();
+    shape.fleet = f.uavs;
+    return shape;
+  }
+  double value(const RouteModel& master) const { return -master.lp_cost(); }
+  double sigma(const RouteModel&) const { return 1.0; }  // the score is the objective itself
+  double lagrangian(double sigma, double dual_total, double fleet_term) const {
+    (void)sigma;
+    return dual_total + fleet_term;
+  }
+  static bool improves(double candidate, double bound) { return candidate < bound; }
+  static bool reached_stop(double bound, const RouteBoundOptions& options) { return bound < options.stop_below; }
+  // Nothing can be visited: every solution scores 0, and none scores more.
+  double without_targets() const { return 0.0; }
+};
+
+// The distance bound's policy: min Σ_r d(r) λ_r with a score row Σ_r p(r) λ_r >= min_score, whose
+// duals bound the distance from below; the bound rises as pricing goes on.
+struct DistancePolicy {
+  using Bound = DistanceBound;
+  static constexpr double kLengthWeight = 1.0;
+  static constexpr double kStartBound = -kInfinity;
+  Score min_score = 0;
+
+  RouteModel::Shape shape(const TopFormulation& f) const {
+    RouteModel::Shape shape;
+    shape.targets = f.num_targets();
+    shape.fleet = f.uavs;
+    shape.score_weight = 0.0;
+    shape.length_weight = 1.0;
+    shape.min_score = static_cast<double>(min_score);
+    return shape;
+  }
+  double value(const RouteModel& master) const { return master.lp_cost(); }
+  double sigma(const RouteModel& master) const { return master.score_dual(); }
+  double lagrangian(double sigma, double dual_total, double fleet_term) const {
+    return sigma * static_cast<double>(min_score) - dual_total - fleet_term;
+  }
+  static bool improves(double candidate, double bound) { return candidate > bound; }
+  static bool reached_stop(double bound, const RouteBoundOptions& options) { return bound >= options.stop_above; }
+  // Nothing can be visited: every solution flies 0, and only a score of 0 is reachable.
+  double without_targets() const { return min_score > 0 ? kInfinity : 0.0; }
+};
+
+// The restricted master: a RouteModel with one column per distinct target multiset.
+template <class Policy>
 class Master {
  public:
-  Master(const TopFormulation& f, std::optional<Score> min_score)
-      : f_(f), targets_(f.num_targets()), distance_(min_score.has_value()),
+  Master(const TopFormulation& f, const Policy& policy)
+      : f_(f), policy_(policy), model_(policy.shape(f)),
         length_(flat_size(f.end_node() + 1, f.end_node() + 1), kInfinity) {
     for (const Arc& arc : f.arcs) length_[flat_index(arc.tail, arc.head, f.end_node() + 1)] = arc.length;
-    CoinPackedMatrix matrix(true, 0, 0);
-    matrix.setDimensions(targets_ + (distance_ ? 2 : 1), 0);
-    std::vector<double> row_upper(static_cast<std::size_t>(targets_), 1.0);
-    row_upper.push_back(static_cast<double>(f.uavs));
-    std::vector<double> row_lower(row_upper.size(), -COIN_DBL_MAX);
-    if (distance_) {
-      row_lower.push_back(static_cast<double>(*min_score));
-      row_upper.push_back(COIN_DBL_MAX);
-    }
-    lp_.loadProblem(matrix, nullptr, nullptr, nullptr, row_lower.data(), row_upper.data());
-    lp_.messageHandler()->setLogLevel(0);
-    lp_.setHintParam(OsiDoDualInResolve, false, OsiHintDo);
   }
 
-  // Adds the route unless the master has one with the same targets; true when added. For the
-  // distance bound a shorter ordering of a set it has replaces that column's route and cost.
+  // Adds the route unless the master has one with the same targets; true when added. When the
+  // length is priced, a shorter ordering of a set it has replaces that column's route and cost.
   bool add(const std::vector<int>& route) {
     std::vector<int> key = route;
     std::sort(key.begin(), key.end());
     if (route.empty()) return false;
     const auto [known, inserted] = column_of_.try_emplace(key, static_cast<int>(routes_.size()));
     if (!inserted) {
-      if (!distance_) return false;
+      if (Policy::kLengthWeight == 0.0) return false;
       const Distance length = route_length(route);
       const int column = known->second;
-      if (!(length < lp_.getObjCoefficients()[column] - kImprovingProfit)) return false;
-      lp_.setObjCoeff(column, length);
+      if (!(length < model_.column(column).length - kImprovingProfit)) return false;
+      model_.set_length(column, length);
       routes_[static_cast<std::size_t>(column)] = route;
       return true;
     }
-    CoinPackedVector column;
+    std::vector<int> rows;
     double score = 0.0;
     for (std::size_t k = 0; k < key.size();) {
       std::size_t next = k;
       while (next < key.size() && key[next] == key[k]) ++next;
-      column.insert(key[k] - 1, static_cast<double>(next - k));
+      rows.insert(rows.end(), next - k, key[k] - 1);
       score += static_cast<double>(next - k) * static_cast<double>(f_.score[static_cast<std::size_t>(key[k])]);
       k = next;
     }
-    column.insert(targets_, 1.0);
-    if (distance_) column.insert(targets_ + 1, score);
-    lp_.addCol(column, 0.0, COIN_DBL_MAX, distance_ ? route_length(route) : -score);
+    model_.add_route(std::move(rows), score, Policy::kLengthWeight == 0.0 ? 0.0 : route_length(route));
     routes_.push_back(route);
     return true;
   }
 
   // False when the LP is not proven optimal (also when the deadline cut it short).
-  bool solve(const Deadline& deadline) {
-    solve_lp_within(lp_, deadline, [this] {
-      if (solved_once_) {
-        lp_.resolve();
-      } else {
-        lp_.initialSolve();
-        solved_once_ = true;
-      }
-    });
-    return lp_.isProvenOptimal();
-  }
+  bool solve(const Deadline& deadline) { return model_.solve_lp(deadline); }
 
-  double value() const { return distance_ ? lp_.getObjValue() : -lp_.getObjValue(); }
-  // Duals of the target rows (π), the fleet row (μ) and the score row (σ), made non-negative.
-  double target_dual(int target) const { return std::max(0.0, -lp_.getRowPrice()[target - 1]); }
-  double fleet_dual() const { return std::max(0.0, -lp_.getRowPrice()[targets_]); }
-  double score_dual() const { return distance_ ? std::max(0.0, lp_.getRowPrice()[targets_ + 1]) : 1.0; }
+  double value() const { return policy_.value(model_); }
+  // Duals of the target rows (π), the fleet row (μ) and the weight of the score (σ).
+  double target_dual(int target) const { return model_.target_dual(target - 1); }
+  double fleet_dual() const { return model_.fleet_dual(); }
+  double score_dual() const { return policy_.sigma(model_); }
   int columns() const { return static_cast<int>(routes_.size()); }
   // Drops every column that visits a target twice: after the ng-sets grew, pricing regenerates
   // those that are still ng-routes.
@@ -475,7 +500,7 @@ class Master {
       if (!is_elementary(routes_[c])) doomed.push_back(static_cast<int>(c));
     }
     if (doomed.empty()) return;
-    lp_.deleteCols(static_cast<int>(doomed.size()), doomed.data());
+    model_.remove_routes(doomed);
     for (auto it = doomed.rbegin(); it != doomed.rend(); ++it) routes_.erase(routes_.begin() + *it);
     // The columns after each dropped one moved down.
     column_of_.clear();
@@ -488,7 +513,7 @@ class Master {
   // Routes the LP solution uses.
   std::vector<const std::vector<int>*> used_routes() const {
     std::vector<const std::vector<int>*> used;
-    const double* values = lp_.getColSolution();
+    const double* values = model_.lp_values();
     for (std::size_t c = 0; c < routes_.size(); ++c) {
       if (values[c] > kUsedColumn) used.push_back(&routes_[c]);
     }
@@ -508,13 +533,11 @@ class Master {
   }
 
   const TopFormulation& f_;
-  int targets_;
-  bool distance_;
+  Policy policy_;
+  RouteModel model_;
   std::vector<Distance> length_;  // arc lengths by (tail, head); +infinity where there is no arc
-  OsiClpSolverInterface lp_;
   std::map<std::vector<int>, int> column_of_;  // target multiset -> column
   std::vector<std::vector<int>> routes_;
-  bool solved_once_ = false;
 };
 
 // Grows the ng-sets on the cycles of the used non-elementary routes: every target strictly between
@@ -535,49 +558,44 @@ int grow_on_cycles(const std::vector<const std::vector<int>*>& used, Neighbourho
   return grown;
 }
 
-}  // namespace
-
-nlohmann::json RouteBound::to_json() const {
+// The keys both bounds write; `stop_key` names the stop the bound was run against.
+nlohmann::json column_generation_json(const ColumnGeneration& run, double bound, const char* stop_key, bool distance) {
   return {{"bound", std::isfinite(bound) ? nlohmann::json(bound) : nlohmann::json(nullptr)},
-          {"converged", converged},
-          {"reached_stop_below", reached_stop_below},
-          {"elementary", elementary},
-          {"lp_value", lp_value},
-          {"rounds", rounds},
-          {"heuristic_rounds", heuristic_rounds},
-          {"columns", columns},
-          {"neighbourhood_growths", neighbourhood_growths},
-          {"labels", labels},
-          {"stopped", stopped},
+          {"converged", run.converged},
+          {stop_key, run.reached_stop},
+          {"elementary", run.elementary},
+          {"lp_value", run.lp_value},
+          {"rounds", run.rounds},
+          {"heuristic_rounds", run.heuristic_rounds},
+          {"columns", run.columns},
+          {"neighbourhood_growths", run.neighbourhood_growths},
+          {"labels", run.labels},
+          {"stopped", run.stopped},
           {"distance", distance},
-          {"score_dual", score_dual},
-          {"time_s", time_s}};
+          {"score_dual", run.score_dual},
+          {"time_s", run.time_s}};
 }
 
-namespace {
-
-// Column generation for the score bound (no `min_score`) or the distance bound.
-RouteBound generate_columns(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
-                            std::optional<Score> min_score, const RouteBoundOptions& options, const Deadline& deadline) {
+// Column generation for either bound.
+template <class Policy>
+typename Policy::Bound generate_columns(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
+                                        const Policy& policy, const RouteBoundOptions& options,
+                                        const Deadline& deadline) {
   const auto started = std::chrono::steady_clock::now();
-  const bool distance = min_score.has_value();
-  RouteBound result;
-  result.distance = distance;
-  result.bound = distance ? -kInfinity : kInfinity;
+  typename Policy::Bound result;
+  result.bound = Policy::kStartBound;
   const int targets = f.num_targets();
   if (targets == 0) {
     result.converged = result.elementary = true;
     result.target_duals.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
-    // Nothing can be visited: every solution scores 0 and flies 0, and none scores more.
-    result.bound = distance && *min_score > 0 ? kInfinity : 0.0;
+    result.bound = policy.without_targets();
     return result;
   }
-  Master master(f, min_score);
+  Master<Policy> master(f, policy);
   for (int t = 1; t <= targets; ++t) master.add({t});
   for (const auto& route : start_routes) master.add(route);
   Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
   const bool shortcuts = shortcuts_hold(f);
-  const double length_weight = distance ? 1.0 : 0.0;
   std::vector<double> duals(static_cast<std::size_t>(f.end_node() + 1), 0.0);  // π, 0 at the depots
   std::vector<double> profit = duals;                                           // σ p − π (σ = 1: score)
 
@@ -599,7 +617,8 @@ RouteBound generate_columns(const TopFormulation& f, const std::vector<std::vect
     // A quick heuristic round first; the exact one only when it finds nothing.
     Pricing pricing;
     if (options.heuristic_labels_per_node > 0) {
-      pricing = price(f, ng, profit, mu, length_weight, shortcuts, options.heuristic_labels_per_node, options, deadline);
+      pricing = price(f, ng, profit, mu, Policy::kLengthWeight, shortcuts, options.heuristic_labels_per_node, options,
+                      deadline);
       ++result.heuristic_rounds;
       result.labels += pricing.labels;
       int added = 0;
@@ -607,7 +626,7 @@ RouteBound generate_columns(const TopFormulation& f, const std::vector<std::vect
       if (added > 0) continue;
       if (deadline.expired()) break;
     }
-    pricing = price(f, ng, profit, mu, length_weight, shortcuts, 0, options, deadline);
+    pricing = price(f, ng, profit, mu, Policy::kLengthWeight, shortcuts, 0, options, deadline);
     ++result.rounds;
     result.labels += pricing.labels;
     if (!pricing.complete) {
@@ -620,16 +639,15 @@ RouteBound generate_columns(const TopFormulation& f, const std::vector<std::vect
     // μ is raised by at least that much.
     const double raised_mu = mu + std::max(kImprovingProfit, pricing.best);
     const double fleet_term = static_cast<double>(f.uavs) * raised_mu;
-    const double lagrangian = distance ? sigma * static_cast<double>(*min_score) - dual_total - fleet_term
-                                       : dual_total + fleet_term;
-    if (distance ? lagrangian > result.bound : lagrangian < result.bound) {
+    const double lagrangian = policy.lagrangian(sigma, dual_total, fleet_term);
+    if (Policy::improves(lagrangian, result.bound)) {
       result.bound = lagrangian;
       result.target_duals = duals;
       result.fleet_dual = raised_mu;
       result.score_dual = sigma;
     }
-    if (distance ? result.bound >= options.stop_above : result.bound < options.stop_below) {
-      result.reached_stop_below = true;
+    if (Policy::reached_stop(result.bound, options)) {
+      result.reached_stop = true;
       break;
     }
     int added = 0;
@@ -651,35 +669,48 @@ RouteBound generate_columns(const TopFormulation& f, const std::vector<std::vect
     }
     master.drop_non_elementary();
   }
-  if (!result.converged && !result.reached_stop_below) result.stopped = true;
+  if (!result.converged && !result.reached_stop) result.stopped = true;
   result.columns = master.columns();
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
 
-}  // namespace
-
-RouteBound compute_route_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
-                               const RouteBoundOptions& options, const Deadline& deadline) {
-  return generate_columns(f, start_routes, std::nullopt, options, deadline);
-}
-
-RouteBound compute_distance_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
-                                  Score min_score, const RouteBoundOptions& options, const Deadline& deadline) {
-  return generate_columns(f, start_routes, min_score, options, deadline);
-}
-
-RoutePrices RouteBound::prices(const TopFormulation& f) const {
+// The reduced profits σ p_i − π_i under a dual point.
+RoutePrices prices_of(const TopFormulation& f, const ColumnGeneration& run, double sigma, double length_weight) {
   RoutePrices prices;
   prices.profit.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
-  const double sigma = distance ? score_dual : 1.0;
-  for (int t = 1; t <= f.num_targets() && static_cast<std::size_t>(t) < target_duals.size(); ++t) {
+  for (int t = 1; t <= f.num_targets() && static_cast<std::size_t>(t) < run.target_duals.size(); ++t) {
     prices.profit[static_cast<std::size_t>(t)] =
-        sigma * static_cast<double>(f.score[static_cast<std::size_t>(t)]) - target_duals[static_cast<std::size_t>(t)];
+        sigma * static_cast<double>(f.score[static_cast<std::size_t>(t)]) - run.target_duals[static_cast<std::size_t>(t)];
   }
-  prices.fleet = fleet_dual;
-  prices.length_weight = distance ? 1.0 : 0.0;
+  prices.fleet = run.fleet_dual;
+  prices.length_weight = length_weight;
   return prices;
+}
+
+}  // namespace
+
+nlohmann::json ScoreBound::to_json() const { return column_generation_json(*this, bound, "reached_stop_below", false); }
+nlohmann::json DistanceBound::to_json() const {
+  return column_generation_json(*this, bound, "reached_stop_above", true);
+}
+
+ScoreBound compute_score_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
+                               const RouteBoundOptions& options, const Deadline& deadline) {
+  return generate_columns(f, start_routes, ScorePolicy{}, options, deadline);
+}
+
+DistanceBound compute_distance_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
+                                     Score min_score, const RouteBoundOptions& options, const Deadline& deadline) {
+  return generate_columns(f, start_routes, DistancePolicy{min_score}, options, deadline);
+}
+
+RoutePrices ScoreBound::prices(const TopFormulation& f) const {
+  return prices_of(f, *this, 1.0, ScorePolicy::kLengthWeight);
+}
+
+RoutePrices DistanceBound::prices(const TopFormulation& f) const {
+  return prices_of(f, *this, score_dual, DistancePolicy::kLengthWeight);
 }
 
 }  // namespace uavcover::mip

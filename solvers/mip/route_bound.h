@@ -14,6 +14,8 @@
 //
 // Whenever a pricing round finishes, the duals give a valid bound Σ π_i + m (μ + max(0, rc*)),
 // so a run stopped by the deadline or the label limit still returns the best bound it proved.
+// The master is a RouteModel (solvers/routes/); what differs between the score bound and the
+// distance bound (objective, score row, bound direction, stop test) is one policy per bound.
 #include <limits>
 #include <vector>
 
@@ -49,49 +51,60 @@ struct RoutePrices {
   double length_weight = 0.0;
 };
 
-struct RouteBound {
-  // Upper bound on the score of any solution; +infinity until a pricing round has finished.
-  double bound = std::numeric_limits<double>::infinity();
-  bool converged = false;   // the master LP is optimal over all ng-routes
-  bool elementary = false;  // ... and its solution uses elementary routes only
-  bool reached_stop_below = false;  // stopped early: bound < options.stop_below
-  double lp_value = 0.0;    // last master LP value
-  int rounds = 0;           // exact pricing rounds
+// What one column generation did, whichever bound it computed.
+struct ColumnGeneration {
+  bool converged = false;     // the master LP is optimal over all ng-routes
+  bool elementary = false;    // ... and its solution uses elementary routes only
+  bool reached_stop = false;  // stopped early: the bound met the options' stop value
+  double lp_value = 0.0;      // last master LP value
+  int rounds = 0;             // exact pricing rounds
   int heuristic_rounds = 0;
-  int columns = 0;          // columns in the master
+  int columns = 0;            // columns in the master
   int neighbourhood_growths = 0;
-  long long labels = 0;     // labels created over all rounds
-  bool stopped = false;     // cut short by the deadline or the label limit
+  long long labels = 0;       // labels created over all rounds
+  bool stopped = false;       // cut short by the deadline or the label limit
   double time_s = 0.0;
-  // The dual point that gives `bound`: π per local node (0 at the depots) and μ already raised by
-  // the best reduced profit, so every route r has p(r) − π(r) − μ <= 0 and
-  // bound = Σ π + m·μ. Empty while `bound` is infinite. Route enumeration starts from it.
+  // The dual point that gives the bound: π per local node (0 at the depots), μ already raised by
+  // the best reduced profit, and σ, the weight of the score in pricing (1 for the score bound).
+  // Empty while the bound is infinite. Route enumeration starts from it.
   std::vector<double> target_duals;
   double fleet_dual = 0.0;
-  // The distance bound (compute_distance_bound) also has σ, the dual of its score row; then
-  // `bound` is a lower bound on the distance, Σ_{i∈r} (σ p_i − π_i) − length(r) − μ <= 0 for every
-  // route, and bound = σ·min_score − Σ π − m·μ.
-  bool distance = false;
   double score_dual = 0.0;
+};
+
+// The score bound (compute_score_bound): every route r has p(r) − π(r) − μ <= 0 and
+// bound = Σ π + m·μ is an upper bound on the score of any solution.
+struct ScoreBound : ColumnGeneration {
+  double bound = std::numeric_limits<double>::infinity();  // +infinity until a pricing round finished
 
   // The reduced profits of routes under the dual point that gave `bound` (needs a finite bound).
   RoutePrices prices(const TopFormulation& formulation) const;
   nlohmann::json to_json() const;
 };
 
+// The distance bound (compute_distance_bound): Σ_{i∈r} (σ p_i − π_i) − length(r) − μ <= 0 for every
+// route, and bound = σ·min_score − Σ π − m·μ is a lower bound on the distance of any solution
+// scoring at least min_score.
+struct DistanceBound : ColumnGeneration {
+  double bound = -std::numeric_limits<double>::infinity();  // −infinity until a pricing round finished
+
+  RoutePrices prices(const TopFormulation& formulation) const;
+  nlohmann::json to_json() const;
+};
+
 // Routes are given in the formulation's local numbering (targets 1..K, depots excluded); they seed
-// the master and need not be disjoint.
-RouteBound compute_route_bound(const TopFormulation& formulation,
-                               const std::vector<std::vector<int>>& start_routes,
+// the master and need not be disjoint. Stops early once the bound is below options.stop_below.
+ScoreBound compute_score_bound(const TopFormulation& formulation, const std::vector<std::vector<int>>& start_routes,
                                const RouteBoundOptions& options, const Deadline& deadline);
 
 // Phase 2's counterpart (docs/mip.md, "Distance bound"): a lower bound on the total distance of any
 // solution scoring at least `min_score`, from the LP
 //     min Σ_r d(r) λ_r   s.t.   Σ_r a_ir λ_r <= 1,   Σ_r λ_r <= m,   Σ_r p(r) λ_r >= min_score,
 // by the same column generation (pricing maximises Σ (σ p_i − π_i) − d(r) − μ). The start routes
-// must score at least `min_score` together, so that the first master is feasible.
-RouteBound compute_distance_bound(const TopFormulation& formulation,
-                                  const std::vector<std::vector<int>>& start_routes, Score min_score,
-                                  const RouteBoundOptions& options, const Deadline& deadline);
+// must score at least `min_score` together, so that the first master is feasible. Stops early once
+// the bound is at least options.stop_above.
+DistanceBound compute_distance_bound(const TopFormulation& formulation,
+                                     const std::vector<std::vector<int>>& start_routes, Score min_score,
+                                     const RouteBoundOptions& options, const Deadline& deadline);
 
 }  // namespace uavcover::mip

@@ -7,15 +7,8 @@
 #include <unordered_map>
 #include <utility>
 
-// CbcModel.hpp first: the other CBC headers rely on its declarations.
-#include <CbcModel.hpp>
-
-#include <CoinPackedVector.hpp>
-#include <OsiClpSolverInterface.hpp>
-
-#include "solvers/lp_deadline.h"
-#include "solvers/lp_rows.h"
 #include "solvers/mip/completion_bound.h"
+#include "solvers/routes/route_model.h"
 
 namespace uavcover::mip {
 namespace {
@@ -202,18 +195,18 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& pr
   return result;
 }
 
-double score_threshold(const RouteBound& score_bound, Score target) {
+double score_threshold(const ScoreBound& score_bound, Score target) {
   return static_cast<double>(target) - score_bound.bound - 1e-6 * std::max(1.0, std::abs(score_bound.bound));
 }
 
-double distance_threshold(const RouteBound& distance_bound, Distance distance_limit) {
+double distance_threshold(const DistanceBound& distance_bound, Distance distance_limit) {
   return -(distance_limit - distance_bound.bound) - 1e-6 * std::max(1.0, std::abs(distance_limit));
 }
 
-RoutePacking pack_enumerated_routes(const TopFormulation& f, const RouteBound& bound, Score target,
+RoutePacking pack_enumerated_routes(const TopFormulation& f, const ScoreBound& bound, Score target,
                                     PackingGoal goal, const EnumerationOptions& options,
                                     const Deadline& deadline) {
-  if (!std::isfinite(bound.bound) || bound.distance) {
+  if (!std::isfinite(bound.bound)) {
     RoutePacking none;
     none.target = target;
     none.stopped_by = "targets";
@@ -241,81 +234,58 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RoutePrices& 
   result.routes_enumerated = static_cast<long long>(enumeration.routes.size());
   const std::vector<EnumeratedRoute>& columns = enumeration.routes;
 
-  // The set packing over the enumerated routes. Clp minimises: the cost is −score, or the length
-  // with one more row, score >= target − 0.5 (scores are integers).
+  // The set packing over the enumerated routes: the most score, or the least length with the
+  // score row at target − 0.5 (scores are integers).
   if (columns.empty()) {
     result.complete = true;
     result.found = target <= 0;
     return finish("");
   }
   const bool by_distance = goal == PackingGoal::least_distance;
-  std::vector<CoinPackedVector> target_rows(static_cast<std::size_t>(targets));
-  CoinPackedVector fleet_row;
-  CoinPackedVector score_row;
-  std::vector<double> cost;
-  for (std::size_t c = 0; c < columns.size(); ++c) {
-    const TargetSet visited = columns[c].targets;
-    const Distance length = columns[c].length;
+  RouteModel::Shape shape;
+  shape.targets = targets;
+  shape.fleet = f.uavs;
+  shape.score_weight = by_distance ? 0.0 : 1.0;
+  shape.length_weight = by_distance ? 1.0 : 0.0;
+  if (by_distance) shape.min_score = static_cast<double>(target) - 0.5;
+  RouteModel model(shape);
+  for (const EnumeratedRoute& column : columns) {
+    std::vector<int> rows;
     double score = 0.0;
     for (int t = 1; t <= targets; ++t) {
-      if ((visited & bit(t)) == 0) continue;
-      target_rows[static_cast<std::size_t>(t - 1)].insert(static_cast<int>(c), 1.0);
+      if ((column.targets & bit(t)) == 0) continue;
+      rows.push_back(t - 1);
       score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
     }
-    fleet_row.insert(static_cast<int>(c), 1.0);
-    score_row.insert(static_cast<int>(c), score);
-    cost.push_back(by_distance ? length : -score);
+    model.add_route(std::move(rows), score, column.length);
   }
-  LpRows rows;
-  for (const CoinPackedVector& row : target_rows) rows.add(row, -COIN_DBL_MAX, 1.0);
-  rows.add(fleet_row, -COIN_DBL_MAX, static_cast<double>(f.uavs));
-  if (by_distance) rows.add(score_row, static_cast<double>(target) - 0.5, COIN_DBL_MAX);
-  const std::vector<double> column_lower(columns.size(), 0.0);
-  const std::vector<double> column_upper(columns.size(), 1.0);
-  OsiClpSolverInterface lp;
-  rows.load_into(lp, static_cast<int>(columns.size()), column_lower.data(), column_upper.data(), cost.data());
-  for (int c = 0; c < static_cast<int>(columns.size()); ++c) lp.setInteger(c);
-  lp.messageHandler()->setLogLevel(0);
-  CbcModel model(lp);
-  model.setLogLevel(0);
-  model.messageHandler()->setLogLevel(0);
-  model.solver()->messageHandler()->setLogLevel(0);
-  model.setNumberThreads(0);
-  // Distances are promised to 1e-6; CBC's default cutoff increment (1e-5) is coarser.
-  if (by_distance) model.setCutoffIncrement(1e-7);
+  RouteModel::PackOptions pack_options;
+  if (by_distance) pack_options.cbc.cutoff_increment = kDistanceCutoffIncrement;
   // Nothing longer than the known packing is wanted: a cutoff just above it prunes the tree
   // without ever cutting off that packing itself (its routes are above the threshold).
   if (by_distance && std::isfinite(options.known_distance)) {
-    model.setCutoff(options.known_distance + 1e-6 * std::max(1.0, options.known_distance));
+    pack_options.cbc.cutoff = options.known_distance + 1e-6 * std::max(1.0, options.known_distance);
   }
-  limit_cbc_time(model, deadline);
-  // CBC stopped at the deadline or on the stop flag (a packing cut short is never "complete":
-  // neither proven infeasible nor proven optimal).
-  CbcDeadlineHandler handler(&deadline);
-  model.passInEventHandler(&handler);
-  const TreeLpWatch watch(model, deadline);
-  model.branchAndBound();
-  result.nodes = model.getNodeCount();
-  // A stopped LP looks infeasible to CBC: after one, neither "infeasible" nor "optimal" is a proof.
-  if (watch.fired() || (deadline.expired() && !model.isProvenOptimal() && !model.isProvenInfeasible())) {
-    return finish("time");
+  const RouteModel::Packing packing = model.pack(pack_options, deadline);
+  result.nodes = packing.nodes;
+  switch (packing.status) {
+    case RouteModel::PackStatus::cut_short:
+    case RouteModel::PackStatus::unproven:
+      return finish("time");
+    case RouteModel::PackStatus::infeasible:
+      result.complete = true;  // no packing reaches the target
+      return finish("");
+    case RouteModel::PackStatus::optimal:
+      break;
   }
-  if (model.isProvenInfeasible()) {
-    result.complete = true;  // no packing reaches the target
-    return finish("");
-  }
-  if (!model.isProvenOptimal() || model.isSecondsLimitReached()) return finish("time");
   result.complete = true;
-  const double* values = model.bestSolution();
-  if (values != nullptr) {
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      if (values[c] <= 0.5) continue;
-      result.routes.push_back(columns[c].route);
-      result.total_distance += columns[c].length;
-      for (int t : result.routes.back()) result.best_score += f.score[static_cast<std::size_t>(t)];
-    }
+  for (const int c : packing.chosen) {
+    const EnumeratedRoute& chosen = columns[static_cast<std::size_t>(c)];
+    result.routes.push_back(chosen.route);
+    result.total_distance += chosen.length;
+    for (int t : result.routes.back()) result.best_score += f.score[static_cast<std::size_t>(t)];
   }
-  result.found = values != nullptr && result.best_score >= target;
+  result.found = packing.has_solution && result.best_score >= target;
   return finish("");
 }
 

@@ -77,14 +77,14 @@ RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const Rou
 
 // The thresholds, lowered so that LP noise never drops a route that belongs to a better solution.
 // From a score bound D: the routes of a solution scoring at least `target` (T − D, above).
-double score_threshold(const RouteBound& score_bound, Score target);
+double score_threshold(const ScoreBound& score_bound, Score target);
 // From a distance bound L (compute_distance_bound): the routes of a solution flying at most
 // `distance_limit` (with every route's reduced profit ≤ 0, each is ≥ −(distance_limit − L)).
-double distance_threshold(const RouteBound& distance_bound, Distance distance_limit);
+double distance_threshold(const DistanceBound& distance_bound, Distance distance_limit);
 
 // With a score bound's dual point and score_threshold: needs a finite `bound` (with its duals) and
 // at most 63 targets (a target set is a 64-bit mask).
-RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const RouteBound& bound,
+RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const ScoreBound& bound,
                                     Score target, PackingGoal goal, const EnumerationOptions& options,
                                     const Deadline& deadline);
 

@@ -3,13 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <CbcModel.hpp>
-#include <CoinPackedVector.hpp>
-#include <OsiClpSolverInterface.hpp>
-
 #include "models/solution.h"
-#include "solvers/lp_deadline.h"
-#include "solvers/lp_rows.h"
+#include "solvers/routes/route_model.h"
 
 namespace uavcover::mmas_ls {
 
@@ -65,99 +60,48 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   const Instance& instance = incumbent.instance();
   fresh_ = 0;
   if (routes_.empty() || deadline.expired()) return std::nullopt;
-  // Columns: one binary per pooled route, then a coverage variable z_t in [0, 1] per target that
-  // some pooled route serves. Maximise score, then (with a weight too small to trade any score)
-  // minimise the chosen routes' total length.
-  std::vector<int> z_column(static_cast<std::size_t>(instance.num_nodes()), -1);
-  int columns = static_cast<int>(routes_.size());
+  // One binary per pooled route; routes may share targets, each target's score counts once
+  // (coverage rows). Maximise score, then (with a weight too small to trade any score) minimise
+  // the chosen routes' total length.
+  RouteModel::Shape shape;
+  shape.targets = instance.num_nodes();
+  shape.fleet = instance.uavs();
+  shape.target_rows = RouteModel::TargetRows::coverage;
+  shape.length_weight = 0.5 / (static_cast<double>(instance.uavs()) * std::max(1.0, instance.flight_range()) + 1.0);
+  for (NodeIndex t = 0; t < instance.num_nodes(); ++t) shape.target_scores.push_back(static_cast<double>(instance.score(t)));
+  RouteModel model(shape);
   for (const PooledRoute& route : routes_) {
-    for (NodeIndex t : route.targets) {
-      if (z_column[static_cast<std::size_t>(t)] < 0) z_column[static_cast<std::size_t>(t)] = columns++;
-    }
-  }
-  const double length_weight =
-      0.5 / (static_cast<double>(instance.uavs()) * std::max(1.0, instance.flight_range()) + 1.0);
-  std::vector<double> lower(static_cast<std::size_t>(columns), 0.0);
-  std::vector<double> upper(static_cast<std::size_t>(columns), 1.0);
-  std::vector<double> cost(static_cast<std::size_t>(columns), 0.0);
-  for (std::size_t r = 0; r < routes_.size(); ++r) cost[r] = length_weight * routes_[r].length;
-  for (NodeIndex t = 0; t < instance.num_nodes(); ++t) {
-    const int z = z_column[static_cast<std::size_t>(t)];
-    if (z >= 0) cost[static_cast<std::size_t>(z)] = -static_cast<double>(instance.score(t));
+    model.add_route(std::vector<int>(route.targets.begin(), route.targets.end()), static_cast<double>(route.score),
+                    route.length);
   }
 
-  LpRows rows;
-  CoinPackedVector fleet;
-  for (std::size_t r = 0; r < routes_.size(); ++r) fleet.insert(static_cast<int>(r), 1.0);
-  rows.add(fleet, -COIN_DBL_MAX, static_cast<double>(instance.uavs()));
-  // z_t <= number of chosen routes serving t.
-  std::vector<CoinPackedVector> coverage(static_cast<std::size_t>(instance.num_nodes()));
-  for (std::size_t r = 0; r < routes_.size(); ++r) {
-    for (NodeIndex t : routes_[r].targets) coverage[static_cast<std::size_t>(t)].insert(static_cast<int>(r), -1.0);
-  }
-  for (NodeIndex t = 0; t < instance.num_nodes(); ++t) {
-    const int z = z_column[static_cast<std::size_t>(t)];
-    if (z < 0) continue;
-    CoinPackedVector& row = coverage[static_cast<std::size_t>(t)];
-    row.insert(z, 1.0);
-    rows.add(row, -COIN_DBL_MAX, 0.0);
-  }
-  OsiClpSolverInterface lp;
-  lp.messageHandler()->setLogLevel(0);
-  rows.load_into(lp, columns, lower.data(), upper.data(), cost.data());
-  for (std::size_t r = 0; r < routes_.size(); ++r) lp.setInteger(static_cast<int>(r));
-
+  RouteModel::PackOptions options;
+  options.cbc.max_nodes = max_nodes;
+  // No strong branching: its trial LPs are what made a recombination with m = 7 on ch150 cost
+  // 10 s even at 20 nodes; pseudo-costs from the start keep a node at one LP.
+  options.cbc.number_strong = 0;
+  options.cbc.number_before_trust = 0;
+  options.root_first = true;
   // The incumbent as CBC's first solution, so that the tree is pruned from the start.
-  std::vector<double> start(static_cast<std::size_t>(columns), 0.0);
-  double start_cost = 0.0;
+  std::vector<int> start;
   bool have_start = true;
   for (int r = 0; r < incumbent.num_routes() && have_start; ++r) {
     if (incumbent.route_size(r) == 0) continue;
-    const std::vector<NodeIndex> key = target_set(incumbent.route(r));
-    const auto found = index_of_.find(key);
+    const auto found = index_of_.find(target_set(incumbent.route(r)));
     if (found == index_of_.end()) {
       have_start = false;
       break;
     }
-    start[found->second] = 1.0;
-    start_cost += cost[found->second];
-    for (NodeIndex t : key) {
-      start[static_cast<std::size_t>(z_column[static_cast<std::size_t>(t)])] = 1.0;
-      start_cost += cost[static_cast<std::size_t>(z_column[static_cast<std::size_t>(t)])];
-    }
+    start.push_back(static_cast<int>(found->second));
   }
-
-  CbcModel model(lp);
-  model.setLogLevel(0);
-  model.messageHandler()->setLogLevel(0);
-  model.solver()->messageHandler()->setLogLevel(0);
-  if (have_start) model.setBestSolution(start.data(), columns, start_cost, true);
-  model.setNumberThreads(0);
-  model.setMaximumNodes(max_nodes);
-  // No strong branching: its trial LPs are what made a recombination with m = 7 on ch150 cost
-  // 10 s even at 20 nodes; pseudo-costs from the start keep a node at one LP.
-  model.setNumberStrong(0);
-  model.setNumberBeforeTrust(0);
-  limit_cbc_time(model, deadline);
-  auto* clp = dynamic_cast<OsiClpSolverInterface*>(model.solver());
-  if (clp != nullptr) {
-    solve_lp_within(*clp, deadline, [&model] { model.initialSolve(); });
-  } else {
-    model.initialSolve();
-  }
-  if (deadline.expired()) return std::nullopt;
-  CbcDeadlineHandler handler(&deadline);
-  model.passInEventHandler(&handler);
-  const TreeLpWatch watch(model, deadline);  // the routes CBC picks are checked below either way
-  model.branchAndBound();
-  const double* chosen = model.bestSolution();
-  if (chosen == nullptr) return std::nullopt;
+  if (have_start) options.start = std::move(start);
+  // The routes CBC picks are checked below, whether or not the search was proven or cut short.
+  const RouteModel::Packing packing = model.pack(options, deadline);
+  if (!packing.has_solution) return std::nullopt;
 
   // The chosen routes; a target served twice stays where removing it would save the least.
   std::vector<std::vector<NodeIndex>> picked;
-  for (std::size_t r = 0; r < routes_.size(); ++r) {
-    if (chosen[r] > 0.5) picked.push_back(routes_[r].targets);
-  }
+  for (const int r : packing.chosen) picked.push_back(routes_[static_cast<std::size_t>(r)].targets);
   const auto removal_gain = [&](const std::vector<NodeIndex>& route, std::size_t k) {
     const NodeIndex before = k == 0 ? Instance::start_depot() : route[k - 1];
     const NodeIndex after = k + 1 == route.size() ? instance.end_depot() : route[k + 1];

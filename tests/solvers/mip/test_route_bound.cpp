@@ -25,7 +25,8 @@
 namespace uavcover {
 namespace {
 
-using mip::RouteBound;
+using mip::DistanceBound;
+using mip::ScoreBound;
 using mip::RouteBoundOptions;
 using testing::make_instance;
 using testing::random_spec;
@@ -41,8 +42,8 @@ Objective optimal_objective(const Instance& instance) {
 
 Score optimum(const Instance& instance) { return optimal_objective(instance).score; }
 
-RouteBound bound_of(const Instance& instance, RouteBoundOptions options = {}, Deadline deadline = Deadline()) {
-  return mip::compute_route_bound(mip::build_formulation(instance), {}, options, deadline);
+ScoreBound bound_of(const Instance& instance, RouteBoundOptions options = {}, Deadline deadline = Deadline()) {
+  return mip::compute_score_bound(mip::build_formulation(instance), {}, options, deadline);
 }
 
 TEST(RouteBound, NeverBelowTheOptimum) {
@@ -51,7 +52,7 @@ TEST(RouteBound, NeverBelowTheOptimum) {
   int compared = 0;
   for (int trial = 0; trial < 60; ++trial) {
     const Instance instance = make_instance(random_spec(rng, 4 + static_cast<int>(rng.below(8))));
-    const RouteBound bound = bound_of(instance);
+    const ScoreBound bound = bound_of(instance);
     const Score best = optimum(instance);
     ASSERT_TRUE(bound.converged) << "trial " << trial;
     EXPECT_FALSE(bound.stopped) << "trial " << trial;
@@ -85,8 +86,8 @@ TEST(RouteBound, ElementaryValueDoesNotDependOnTheStartingNeighbourhoods) {
     const Instance instance = make_instance(random_spec(rng, 6 + static_cast<int>(rng.below(6))));
     RouteBoundOptions smallest;
     smallest.initial_neighbourhood = 1;
-    const RouteBound from_one = bound_of(instance, smallest);
-    const RouteBound from_eight = bound_of(instance);
+    const ScoreBound from_one = bound_of(instance, smallest);
+    const ScoreBound from_eight = bound_of(instance);
     ASSERT_TRUE(from_one.converged && from_eight.converged) << "trial " << trial;
     if (from_one.elementary && from_eight.elementary) {
       EXPECT_NEAR(from_one.lp_value, from_eight.lp_value, 1e-6) << "trial " << trial;
@@ -100,7 +101,7 @@ TEST(RouteBound, BrokenTriangleInequalityKeepsTheBoundValid) {
   // Pricing cannot leave out targets of zero reduced profit here: skipping one may lengthen a route.
   for (const Distance range : {3.0, 4.0}) {
     const Instance fleet = testing::shortcut_instance(1, range);
-    const RouteBound bound = bound_of(fleet);
+    const ScoreBound bound = bound_of(fleet);
     EXPECT_TRUE(bound.converged);
     EXPECT_GE(bound.bound + 1e-6, static_cast<double>(optimum(fleet))) << range;
   }
@@ -114,11 +115,11 @@ TEST(RouteBound, CutShortItStillBoundsOrClaimsNothing) {
     RouteBoundOptions starved;
     starved.label_limit = 3;
     starved.columns_per_round = 1;
-    const RouteBound limited = bound_of(instance, starved);
+    const ScoreBound limited = bound_of(instance, starved);
     if (std::isfinite(limited.bound)) {
       EXPECT_GE(limited.bound + 1e-6, static_cast<double>(best));
     }
-    const RouteBound expired = bound_of(instance, {}, Deadline(1e-9));
+    const ScoreBound expired = bound_of(instance, {}, Deadline(1e-9));
     EXPECT_TRUE(expired.stopped);
     EXPECT_FALSE(expired.converged);
     EXPECT_FALSE(std::isfinite(expired.bound));
@@ -136,8 +137,8 @@ TEST(RouteBound, StartRoutesJoinTheMaster) {
   const Solution best = make_exact_dp_solver({})->solve(instance, context).solution;
   const std::vector<std::vector<int>> routes = mip::local_routes(formulation, instance, best);
   ASSERT_FALSE(routes.empty());
-  const RouteBound plain = mip::compute_route_bound(formulation, {}, {}, Deadline());
-  const RouteBound seeded = mip::compute_route_bound(formulation, routes, {}, Deadline());
+  const ScoreBound plain = mip::compute_score_bound(formulation, {}, {}, Deadline());
+  const ScoreBound seeded = mip::compute_score_bound(formulation, routes, {}, Deadline());
   EXPECT_NEAR(plain.bound, seeded.bound, 1e-6);
 }
 
@@ -159,7 +160,7 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
     const Objective exact = optimal_objective(instance);
     const Score best = exact.score;
     const mip::TopFormulation formulation = mip::build_formulation(instance);
-    RouteBound bound = mip::compute_route_bound(formulation, {}, {}, Deadline());
+    ScoreBound bound = mip::compute_score_bound(formulation, {}, {}, Deadline());
     ASSERT_TRUE(bound.converged) << "trial " << trial;
     // The route bound closes nearly every tiny instance by itself. Raising μ keeps the dual point
     // feasible and loosens the bound by m·raise, leaving a gap the enumeration has to close.
@@ -244,8 +245,8 @@ TEST(RouteBound, BidirectionalPricingConvergesToTheSameBound) {
     exact.heuristic_labels_per_node = 0;
     RouteBoundOptions forward_only = exact;
     forward_only.bidirectional = false;
-    const RouteBound both_ways = bound_of(instance, exact);
-    const RouteBound one_way = bound_of(instance, forward_only);
+    const ScoreBound both_ways = bound_of(instance, exact);
+    const ScoreBound one_way = bound_of(instance, forward_only);
     ASSERT_TRUE(both_ways.converged && one_way.converged) << "trial " << trial;
     const double best = static_cast<double>(optimum(instance));
     EXPECT_GE(both_ways.bound + 1e-6, best) << "trial " << trial;
@@ -277,15 +278,15 @@ TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt
     for (const int heuristic : {8, 0}) {
       RouteBoundOptions options;
       options.heuristic_labels_per_node = heuristic;
-      const RouteBound lower = mip::compute_distance_bound(f, routes, best.score, options, Deadline());
-      ASSERT_TRUE(lower.converged && lower.distance) << "trial " << trial;
+      const DistanceBound lower = mip::compute_distance_bound(f, routes, best.score, options, Deadline());
+      ASSERT_TRUE(lower.converged) << "trial " << trial;
       EXPECT_LE(lower.bound, best.distance + 1e-6) << "trial " << trial;
       EXPECT_LE(lower.bound, lower.lp_value + 1e-6) << "trial " << trial;
       if (heuristic == 0) {
         // Forward-only labelling prices the same LP: the same elementary value.
         RouteBoundOptions forward_only = options;
         forward_only.bidirectional = false;
-        const RouteBound one_way = mip::compute_distance_bound(f, routes, best.score, forward_only, Deadline());
+        const DistanceBound one_way = mip::compute_distance_bound(f, routes, best.score, forward_only, Deadline());
         if (lower.elementary && one_way.elementary) {
           EXPECT_NEAR(lower.lp_value, one_way.lp_value, 1e-6) << "trial " << trial;
           ++compared;
@@ -293,11 +294,11 @@ TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt
       }
       // The bound is often exact on tiny instances; raising μ keeps the dual point feasible and
       // lowers the bound by m·raise, leaving a gap that the enumeration has to close.
-      RouteBound loose = lower;
+      DistanceBound loose = lower;
       const double raise = 0.5 * best.distance / static_cast<double>(instance.uavs());
       loose.fleet_dual += raise;
       loose.bound -= static_cast<double>(instance.uavs()) * raise;
-      for (const RouteBound* dual_point : {&lower, static_cast<const RouteBound*>(&loose)}) {
+      for (const DistanceBound* dual_point : {&lower, static_cast<const DistanceBound*>(&loose)}) {
         const mip::RoutePacking shortest = mip::pack_enumerated_routes(
             f, dual_point->prices(f), mip::distance_threshold(*dual_point, best.distance), best.score,
             mip::PackingGoal::least_distance, {}, Deadline());
@@ -371,13 +372,13 @@ TEST(RouteEnumeration, GivesUpWithoutClaimingAnything) {
   const Score best = optimum(instance);
   ASSERT_GT(best, 0);
   const mip::TopFormulation formulation = mip::build_formulation(instance);
-  const RouteBound bound = mip::compute_route_bound(formulation, {}, {}, Deadline());
+  const ScoreBound bound = mip::compute_score_bound(formulation, {}, {}, Deadline());
   mip::EnumerationOptions starved;
   starved.label_limit = 1;  // the start alone
   const mip::RoutePacking limited = mip::pack_enumerated_routes(formulation, bound, best, mip::PackingGoal::most_score, starved, Deadline());
   EXPECT_FALSE(limited.complete);
   EXPECT_STREQ(limited.stopped_by, "labels");
-  const RouteBound none = mip::compute_route_bound(formulation, {}, {}, Deadline(1e-9));
+  const ScoreBound none = mip::compute_score_bound(formulation, {}, {}, Deadline(1e-9));
   ASSERT_FALSE(std::isfinite(none.bound));
   const mip::RoutePacking without_duals = mip::pack_enumerated_routes(formulation, none, best, mip::PackingGoal::most_score, {}, Deadline());
   EXPECT_FALSE(without_duals.complete);

@@ -1,0 +1,208 @@
+#include "solvers/routes/route_model.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include <CoinPackedMatrix.hpp>
+#include <CoinPackedVector.hpp>
+
+#include "solvers/lp_deadline.h"
+#include "solvers/lp_rows.h"
+
+namespace uavcover {
+
+namespace {
+// A column's value when the exact model chose it (binaries: anything near 1).
+constexpr double kChosen = 0.5;
+}  // namespace
+
+RouteModel::RouteModel(Shape shape) : shape_(std::move(shape)) {
+  if (shape_.target_rows == TargetRows::coverage &&
+      (shape_.min_score.has_value() || shape_.target_scores.size() != static_cast<std::size_t>(shape_.targets))) {
+    throw std::invalid_argument("RouteModel: coverage rows need one score per target and no score row");
+  }
+}
+
+int RouteModel::fleet_row() const { return shape_.target_rows == TargetRows::packing ? shape_.targets : 0; }
+
+int RouteModel::add_route(std::vector<int> rows, double score, Distance length) {
+  Column column;
+  column.rows = std::move(rows);
+  column.score = score;
+  column.length = length;
+  // Coverage: the score is earned by the z columns, not by the route.
+  column.cost = shape_.target_rows == TargetRows::coverage ? 0.0 : -shape_.score_weight * score;
+  if (shape_.length_weight != 0.0) column.cost += shape_.length_weight * length;
+  columns_.push_back(std::move(column));
+  if (lp_) add_to_lp(columns_.back());
+  return num_routes() - 1;
+}
+
+void RouteModel::set_length(int route, Distance length) {
+  Column& column = columns_[static_cast<std::size_t>(route)];
+  column.length = length;
+  column.cost = shape_.target_rows == TargetRows::coverage ? 0.0 : -shape_.score_weight * column.score;
+  if (shape_.length_weight != 0.0) column.cost += shape_.length_weight * length;
+  if (lp_) lp_->setObjCoeff(route, column.cost);
+}
+
+void RouteModel::remove_routes(const std::vector<int>& routes) {
+  if (routes.empty()) return;
+  if (lp_) lp_->deleteCols(static_cast<int>(routes.size()), routes.data());
+  for (auto it = routes.rbegin(); it != routes.rend(); ++it) columns_.erase(columns_.begin() + *it);
+}
+
+// The LP's rows come first and its columns one by one, as column generation adds them.
+void RouteModel::load_lp() {
+  if (shape_.target_rows != TargetRows::packing) throw std::logic_error("RouteModel: the LP needs packing rows");
+  CoinPackedMatrix matrix(true, 0, 0);
+  const bool score_row = shape_.min_score.has_value();
+  matrix.setDimensions(shape_.targets + (score_row ? 2 : 1), 0);
+  std::vector<double> row_upper(static_cast<std::size_t>(shape_.targets), 1.0);
+  row_upper.push_back(static_cast<double>(shape_.fleet));
+  std::vector<double> row_lower(row_upper.size(), -COIN_DBL_MAX);
+  if (score_row) {
+    row_lower.push_back(*shape_.min_score);
+    row_upper.push_back(COIN_DBL_MAX);
+  }
+  lp_.emplace();
+  lp_->loadProblem(matrix, nullptr, nullptr, nullptr, row_lower.data(), row_upper.data());
+  lp_->messageHandler()->setLogLevel(0);
+  // New columns leave the last basis primal feasible: primal simplex goes on from it.
+  lp_->setHintParam(OsiDoDualInResolve, false, OsiHintDo);
+  for (const Column& column : columns_) add_to_lp(column);
+}
+
+void RouteModel::add_to_lp(const Column& column) {
+  CoinPackedVector entries;
+  for (std::size_t k = 0; k < column.rows.size();) {
+    std::size_t next = k;
+    while (next < column.rows.size() && column.rows[next] == column.rows[k]) ++next;
+    entries.insert(column.rows[k], static_cast<double>(next - k));
+    k = next;
+  }
+  entries.insert(shape_.targets, 1.0);
+  if (shape_.min_score) entries.insert(shape_.targets + 1, column.score);
+  lp_->addCol(entries, 0.0, COIN_DBL_MAX, column.cost);
+}
+
+bool RouteModel::solve_lp(const Deadline& deadline) {
+  if (!lp_) load_lp();
+  solve_lp_within(*lp_, deadline, [this] {
+    if (lp_solved_once_) {
+      lp_->resolve();
+    } else {
+      lp_->initialSolve();
+      lp_solved_once_ = true;
+    }
+  });
+  return lp_->isProvenOptimal();
+}
+
+double RouteModel::lp_cost() const { return lp_->getObjValue(); }
+const double* RouteModel::lp_values() const { return lp_->getColSolution(); }
+double RouteModel::target_dual(int row) const { return std::max(0.0, -lp_->getRowPrice()[row]); }
+double RouteModel::fleet_dual() const { return std::max(0.0, -lp_->getRowPrice()[shape_.targets]); }
+double RouteModel::score_dual() const {
+  return shape_.min_score ? std::max(0.0, lp_->getRowPrice()[shape_.targets + 1]) : 0.0;
+}
+
+RouteModel::Packing RouteModel::pack(const PackOptions& options, const Deadline& deadline) const {
+  const bool coverage = shape_.target_rows == TargetRows::coverage;
+  const int routes = num_routes();
+  // Coverage: z columns after the routes, in the order the routes first serve their targets.
+  std::vector<int> z_column(coverage ? static_cast<std::size_t>(shape_.targets) : 0, -1);
+  int columns = routes;
+  for (const Column& column : columns_) {
+    for (int row : column.rows) {
+      if (coverage && z_column[static_cast<std::size_t>(row)] < 0) z_column[static_cast<std::size_t>(row)] = columns++;
+    }
+  }
+  std::vector<double> cost(static_cast<std::size_t>(columns), 0.0);
+  for (int r = 0; r < routes; ++r) cost[static_cast<std::size_t>(r)] = columns_[static_cast<std::size_t>(r)].cost;
+  for (int t = 0; coverage && t < shape_.targets; ++t) {
+    const int z = z_column[static_cast<std::size_t>(t)];
+    if (z >= 0) cost[static_cast<std::size_t>(z)] = -shape_.score_weight * shape_.target_scores[static_cast<std::size_t>(t)];
+  }
+
+  LpRows rows;
+  CoinPackedVector fleet;
+  for (int r = 0; r < routes; ++r) fleet.insert(r, 1.0);
+  if (coverage) {
+    // The fleet row first, then z_i <= Σ_r a_ir λ_r for each served target: the row order the
+    // route pool's recombination was measured with (CBC's search depends on it).
+    rows.add(fleet, -COIN_DBL_MAX, static_cast<double>(shape_.fleet));
+    std::vector<CoinPackedVector> served(static_cast<std::size_t>(shape_.targets));
+    for (int r = 0; r < routes; ++r) {
+      for (int row : columns_[static_cast<std::size_t>(r)].rows) served[static_cast<std::size_t>(row)].insert(r, -1.0);
+    }
+    for (int t = 0; t < shape_.targets; ++t) {
+      const int z = z_column[static_cast<std::size_t>(t)];
+      if (z < 0) continue;
+      served[static_cast<std::size_t>(t)].insert(z, 1.0);
+      rows.add(served[static_cast<std::size_t>(t)], -COIN_DBL_MAX, 0.0);
+    }
+  } else {
+    std::vector<CoinPackedVector> target_rows(static_cast<std::size_t>(shape_.targets));
+    CoinPackedVector score;
+    for (int r = 0; r < routes; ++r) {
+      const Column& column = columns_[static_cast<std::size_t>(r)];
+      for (int row : column.rows) target_rows[static_cast<std::size_t>(row)].insert(r, 1.0);
+      score.insert(r, column.score);
+    }
+    for (const CoinPackedVector& row : target_rows) rows.add(row, -COIN_DBL_MAX, 1.0);
+    rows.add(fleet, -COIN_DBL_MAX, static_cast<double>(shape_.fleet));
+    if (shape_.min_score) rows.add(score, *shape_.min_score, COIN_DBL_MAX);
+  }
+  const std::vector<double> lower(static_cast<std::size_t>(columns), 0.0);
+  const std::vector<double> upper(static_cast<std::size_t>(columns), 1.0);
+  OsiClpSolverInterface lp;
+  lp.messageHandler()->setLogLevel(0);
+  rows.load_into(lp, columns, lower.data(), upper.data(), cost.data());
+  for (int r = 0; r < routes; ++r) lp.setInteger(r);
+
+  CbcRun run(lp, deadline, options.cbc);
+  if (options.start) {
+    std::vector<double> start(static_cast<std::size_t>(columns), 0.0);
+    double start_cost = 0.0;
+    for (int r : *options.start) {
+      start[static_cast<std::size_t>(r)] = 1.0;
+      start_cost += cost[static_cast<std::size_t>(r)];
+      std::vector<int> served = coverage ? columns_[static_cast<std::size_t>(r)].rows : std::vector<int>{};
+      std::sort(served.begin(), served.end());
+      for (int row : served) {
+        const auto z = static_cast<std::size_t>(z_column[static_cast<std::size_t>(row)]);
+        start[z] = 1.0;
+        start_cost += cost[z];
+      }
+    }
+    run.set_start(start, start_cost);
+  }
+  Packing packing;
+  if (options.root_first) {
+    run.solve_root();
+    if (deadline.expired()) return packing;
+  }
+  run.branch_and_bound();
+  const CbcModel& model = run.model();
+  packing.nodes = model.getNodeCount();
+  if (run.tree_lp_cut() || (deadline.expired() && !model.isProvenOptimal() && !model.isProvenInfeasible())) {
+    packing.status = PackStatus::cut_short;
+  } else if (model.isProvenInfeasible()) {
+    packing.status = PackStatus::infeasible;
+  } else if (model.isProvenOptimal() && !model.isSecondsLimitReached()) {
+    packing.status = PackStatus::optimal;
+  } else {
+    packing.status = PackStatus::unproven;
+  }
+  if (const double* values = run.best_solution()) {
+    packing.has_solution = true;
+    for (int r = 0; r < routes; ++r) {
+      if (values[r] > kChosen) packing.chosen.push_back(r);
+    }
+  }
+  return packing;
+}
+
+}  // namespace uavcover

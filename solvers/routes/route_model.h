@@ -1,0 +1,121 @@
+#pragma once
+// The set-packing model over route columns that the MIP's column generation, its exact route
+// packing and the mmas-ls route pool all solve (docs/architecture.md, "solvers/routes/"):
+//
+//     min  Σ_r c_r λ_r,   c_r = length_weight · length(r) − score_weight · score(r)
+//     s.t. Σ_r a_ir λ_r <= 1            every target row i     (packing)
+//          Σ_r λ_r <= fleet                                     (fleet)
+//          Σ_r score(r) λ_r >= min_score                        (optional score row)
+//
+// `a_ir` counts the visits of target i by route r (column generation may hold ng-routes that visit
+// a target twice). With coverage target rows, routes may share targets instead: a column z_i in
+// [0, 1] per served target earns its score, with z_i <= Σ_r a_ir λ_r, and a route's own score is
+// not in its cost.
+//
+// The model is read two ways: as an LP (λ >= 0), solved again after every added column, with the
+// duals that column generation prices routes with; and exactly (λ binary) on CBC, with a start
+// solution and the goal its cost weights give (most score, least distance, or score then length).
+#include <optional>
+#include <vector>
+
+// CbcModel.hpp first: the other CBC headers rely on its declarations.
+#include <CbcModel.hpp>
+
+#include <OsiClpSolverInterface.hpp>
+
+#include "models/types.h"
+#include "solvers/deadline.h"
+#include "solvers/routes/cbc_run.h"
+
+namespace uavcover {
+
+class RouteModel {
+ public:
+  enum class TargetRows {
+    packing,   // a target on at most one chosen route; a route earns its score
+    coverage,  // routes may share targets; z_i earns target i's score once
+  };
+
+  struct Shape {
+    int targets = 0;  // target rows 0 .. targets − 1
+    int fleet = 0;    // routes chosen at most
+    TargetRows target_rows = TargetRows::packing;
+    double score_weight = 1.0;
+    double length_weight = 0.0;
+    std::optional<double> min_score;    // the score row's lower bound (packing only)
+    std::vector<double> target_scores;  // coverage only: the score z_i earns, per target row
+  };
+
+  // A route column: the target rows it visits, a row repeated once per visit; in flight order or
+  // ascending (the LP needs them ascending; coverage z columns are numbered in the order the
+  // routes first visit their targets).
+  struct Column {
+    std::vector<int> rows;
+    double score = 0.0;
+    Distance length = 0.0;
+    double cost = 0.0;
+  };
+
+  explicit RouteModel(Shape shape);
+  RouteModel(const RouteModel&) = delete;
+  RouteModel& operator=(const RouteModel&) = delete;
+
+  const Shape& shape() const { return shape_; }
+  int num_routes() const { return static_cast<int>(columns_.size()); }
+  const Column& column(int route) const { return columns_[static_cast<std::size_t>(route)]; }
+
+  // Appends a route column; returns its index.
+  int add_route(std::vector<int> rows, double score, Distance length);
+  // A shorter order of the same targets: the column's length and cost change.
+  void set_length(int route, Distance length);
+  // Drops the columns (indices ascending); the later ones move down.
+  void remove_routes(const std::vector<int>& routes);
+
+  // --- The LP (packing rows only) ---
+  // False when it is not proven optimal (also when the deadline cut it short). Later solves start
+  // from the last basis, by primal simplex (new columns keep it primal feasible).
+  bool solve_lp(const Deadline& deadline);
+  double lp_cost() const;  // the minimised cost of the last LP solution
+  const double* lp_values() const;
+  // Non-negative duals of the last LP: π_i of a target row, μ of the fleet row (both priced as
+  // costs saved per unit of row) and σ of the score row (0 without one).
+  double target_dual(int row) const;
+  double fleet_dual() const;
+  double score_dual() const;
+
+  // --- The exact model on CBC ---
+  struct PackOptions {
+    CbcSettings cbc;
+    // Route columns of CBC's first incumbent (coverage: with the z of every target they serve).
+    std::optional<std::vector<int>> start;
+    // Solve the root LP first, as a cold Clp solve under the deadline, and give up (cut_short)
+    // when the deadline comes first. Off, CBC solves the root itself inside the search; the two
+    // can end at different optimal vertices, so each caller keeps the way it was measured with.
+    bool root_first = false;
+  };
+  enum class PackStatus {
+    optimal,     // `chosen` is an optimal packing
+    infeasible,  // no packing meets the rows (with a cutoff: none below it)
+    unproven,    // node or time limit: `chosen` is the best found, if any
+    cut_short,   // the deadline stopped an LP: neither "optimal" nor "infeasible" is a proof
+  };
+  struct Packing {
+    PackStatus status = PackStatus::cut_short;
+    bool has_solution = false;
+    std::vector<int> chosen;  // route columns of the incumbent, ascending
+    long long nodes = 0;
+  };
+  Packing pack(const PackOptions& options, const Deadline& deadline) const;
+
+ private:
+  int fleet_row() const;
+  void load_lp();
+  void add_to_lp(const Column& column);
+
+  Shape shape_;
+  std::vector<Column> columns_;
+  std::optional<OsiClpSolverInterface> lp_;  // built on the first solve_lp
+  bool lp_solved_once_ = false;
+};
+
+}  // namespace uavcover
