@@ -45,7 +45,7 @@ Run solve(const Instance& instance, const MipParams& params, double limit_s) {
   Rng rng(context.seed);
   context.rng = &rng;
   context.deadline = Deadline(limit_s);
-  const SolveResult result = make_mip_solver(params)->solve(instance, context);
+  const SolveResult result = make_mip_solver(params, mip_warm_start(params))->solve(instance, context);
   const nlohmann::json& d = result.stats.details;
   Run run;
   run.score_proven = result.stats.optimal;

@@ -36,6 +36,17 @@ class FleetCappedSolver final : public Solver {
 
 }  // namespace
 
+WarmStartHeuristic mip_warm_start(const MipParams& params) {
+  const std::string& name = params.warm_start_solver;
+  const bool wanted = name == "mmas-ls" || (name == "mmas" && params.warm_start_iterations > 0);
+  if (!wanted) return {};
+  SolverOptions options;
+  options.mmas.iterations = params.warm_start_iterations;
+  return {name, [name, options](const Instance& instance, SolveContext& context) {
+            return make_solver(name, options)->solve(instance, context).solution;
+          }};
+}
+
 const std::vector<SolverEntry>& solver_registry() {
   // Heuristics first, from the paper's baseline to our strongest, then the exact methods.
   static const std::vector<SolverEntry> registry = {
@@ -46,7 +57,7 @@ const std::vector<SolverEntry>& solver_registry() {
       {"mmas-ls", "MAX-MIN Ant System with local search and ruin-and-recreate (strongest TOP heuristic)",
        [](const SolverOptions& o) { return make_mmas_ls_solver(o.mmas_ls); }},
       {"mip", "exact TOP MIP on CBC: distance-flow model, connectivity and clique cuts",
-       [](const SolverOptions& o) { return make_mip_solver(o.mip); }},
+       [](const SolverOptions& o) { return make_mip_solver(o.mip, mip_warm_start(o.mip)); }},
       {"exact-dp", "exact subset DP for tiny instances (Held-Karp + packing)",
        [](const SolverOptions& o) { return make_exact_dp_solver(o.exact_dp); }},
   };

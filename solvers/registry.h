@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "solvers/mip/mip_solver.h"
 #include "solvers/options.h"
 #include "solvers/solver.h"
 
@@ -22,5 +23,10 @@ std::vector<std::string> solver_names();
 // Throws std::invalid_argument naming the known solvers when `name` is not one of them, or when the
 // solver's parameters are out of range.
 std::unique_ptr<Solver> make_solver(std::string_view name, const SolverOptions& options);
+
+// The MIP's warm-start heuristic as `params.warm_start_solver` names it, made by this registry with
+// default options (MMAS with `warm_start_iterations` iterations): none for "nn", nor for MMAS
+// with no iterations.
+WarmStartHeuristic mip_warm_start(const MipParams& params);
 
 }  // namespace uavcover

@@ -36,7 +36,6 @@
 #include "solvers/mip/top_formulation.h"
 #include "solvers/nn/nn_solver.h"
 #include "solvers/reachability.h"
-#include "solvers/registry.h"
 #include "solvers/routes/cbc_run.h"
 
 namespace uavcover {
@@ -314,9 +313,12 @@ Distance distance_of(const TopFormulation& f, const double* values) {
   return total;
 }
 
+// LP noise on a score bound, relative to the bound, that rounding forgives.
+constexpr double kScoreBoundNoise = 1e-6;
+
 // The largest multiple of the scores' gcd not above a bound that may carry LP noise.
 Score round_score_bound(double bound, Score granularity) {
-  const double tolerance = 1e-6 * std::max(1.0, std::abs(bound));
+  const double tolerance = kScoreBoundNoise * std::max(1.0, std::abs(bound));
   return static_cast<Score>(std::floor((bound + tolerance) / static_cast<double>(granularity))) *
          granularity;
 }
@@ -373,68 +375,477 @@ nlohmann::json phase_json(const PhaseOutcome& phase, double objective_sign) {
           {"root_after_cuts", number_or_null(objective_sign * phase.root_after_cuts)}};
 }
 
+// ---- The solve as a pipeline of named stages over one proof state (docs/mip.md, "The proof
+// pipeline"). Each stage returns a typed report; the details are written once, from the reports.
+
+// The share of the time left that the warm-start heuristic may take: the proof needs the rest,
+// and the heuristic's best solutions come early (docs/mip.md, "Warm start").
+constexpr double kWarmStartShare = 0.25;
+// Score column generation may stop once its bound is below the next score step by twice the LP
+// noise round_score_bound forgives: the bound then rounds down to the start's score, the proof.
+constexpr double kStopBelowMargin = 2.0 * kScoreBoundNoise;
+
+// Seconds spent in each step of the solve, for reports and for seeing where a time limit went.
+class StepTimes {
+ public:
+  explicit StepTimes(const Deadline& deadline) : deadline_(deadline), started_(deadline.elapsed_s()) {}
+  void done(const char* step) {
+    const double now = deadline_.elapsed_s();
+    times_[step] = now - started_;
+    started_ = now;
+  }
+  const nlohmann::json& json() const { return times_; }
+
+ private:
+  const Deadline& deadline_;
+  double started_;
+  nlohmann::json times_ = nlohmann::json::object();
+};
+
+// What the stages have proven so far.
+struct ProofState {
+  // The incumbent in the formulation's columns (empty when there is none) and its score.
+  std::vector<double> incumbent;
+  Score incumbent_score = 0;
+  // No solution scores more: the reachable targets' score, lowered by the score stages.
+  Score score_cap = 0;
+  // Set by score branch-and-cut: the proven upper bound on the score, and whether the incumbent meets it.
+  Score score_bound = 0;
+  bool score_proven = false;
+  // The score bound whose duals the distance enumeration may use (when finite).
+  std::optional<mip::ScoreBound> route_bound;
+  // Set by distance column generation when finite: no solution at the proven score is shorter.
+  double distance_lower = -std::numeric_limits<double>::infinity();
+  // The distance proof by routes, when a route stage gave one (method, nodes, time).
+  std::optional<PhaseOutcome> distance_by_routes;
+  const char* distance_method = "branch-and-cut";
+};
+
+struct WarmStartReport {
+  std::string source;  // "nn" or the heuristic's name
+  Objective value;
+  Solution solution;
+};
+
+struct ScoreColumnGenerationReport {
+  mip::ScoreBound bound;
+  bool below_start = false;  // it rounded below a feasible score: an LP accident, never a proof
+};
+
+struct ScoreEnumerationReport {
+  mip::RoutePacking packing;
+  std::optional<Objective> better_start;  // it found a solution one score step above the start
+};
+
+struct DistanceColumnGenerationReport {
+  mip::DistanceBound bound;
+};
+
+struct DistanceEnumerationReport {
+  // From the distance bound's duals ("distance_bound_enumeration"), else from the score bound's
+  // ("distance_enumeration"), which column generation may first have run on to convergence
+  // ("route_bound_distance_phase").
+  bool from_distance_bound = false;
+  std::optional<mip::ScoreBound> converged;
+  mip::RoutePacking packing;
+};
+
+struct BranchAndCutReport {
+  PhaseOutcome phase;
+  bool skipped_for_time = false;  // wanted, but no time or no LP was left for it
+};
+
+// Every report of one solve, in stage order; absent where the stage did not run.
+struct StageReports {
+  std::optional<WarmStartReport> warm_start;
+  std::optional<ScoreColumnGenerationReport> score_column_generation;
+  std::optional<ScoreEnumerationReport> score_enumeration;
+  BranchAndCutReport score_branch_and_cut;
+  std::optional<DistanceColumnGenerationReport> distance_column_generation;
+  std::optional<DistanceEnumerationReport> distance_enumeration;
+  BranchAndCutReport distance_branch_and_cut;
+};
+
+class ProofPipeline {
+ public:
+  ProofPipeline(const TopFormulation& formulation, const Instance& instance, const MipParams& params,
+                const WarmStartHeuristic& heuristic, SolveContext& context)
+      : f_(formulation), instance_(instance), params_(params), heuristic_(heuristic), context_(context),
+        counters_(std::make_shared<mip::CutCounters>()) {
+    for (int t = 1; t <= f_.num_targets(); ++t) {
+      reachable_score_ += f_.score[static_cast<std::size_t>(t)];
+      granularity_ = std::gcd(granularity_, f_.score[static_cast<std::size_t>(t)]);
+    }
+    if (granularity_ <= 0) granularity_ = 1;
+    state_.score_cap = reachable_score_;
+  }
+
+  // The best of NN and the warm-start heuristic: the incumbent every later stage starts from.
+  std::optional<WarmStartReport> warm_start();
+  // The route bound caps the score before branch-and-cut starts; it proves the start optimal when
+  // it rounds down to its score.
+  std::optional<ScoreColumnGenerationReport> score_column_generation(const std::optional<WarmStartReport>& warm);
+  // Is there a solution one score step better than the start? Only routes the duals price high
+  // enough can be part of it.
+  std::optional<ScoreEnumerationReport> score_enumeration();
+  // The arc model, capped by the score the route stages proved (none when the deadline came first).
+  void build_arc_model();
+  // Maximises the score over the arc model, unless the start already meets the cap.
+  BranchAndCutReport score_branch_and_cut();
+  bool distance_wanted() const { return params_.distance_phase && state_.score_proven && !state_.incumbent.empty(); }
+  // The route LP of phase 2 (min distance, score at least the optimum) bounds the distance from
+  // below; it proves the incumbent, or its duals leave few routes for a shortest packing.
+  std::optional<DistanceColumnGenerationReport> distance_column_generation();
+  // The shortest packing of the routes a shorter solution at the proven score would need.
+  std::optional<DistanceEnumerationReport> distance_enumeration(const std::optional<DistanceColumnGenerationReport>& lower);
+  // Minimises the distance over the arc model with the score fixed, unless a route stage proved it.
+  BranchAndCutReport distance_branch_and_cut();
+
+  const ProofState& state() const { return state_; }
+  const mip::CutCounters& counters() const { return *counters_; }
+
+ private:
+  std::vector<std::vector<int>> incumbent_routes() const {
+    return mip::local_routes(f_, instance_, mip::decode_solution(f_, state_.incumbent.data()));
+  }
+  Deadline stage_deadline() const { return share_of_time_left(context_.deadline, params_.route_bound_share); }
+  void prove_distance(std::vector<double> solution, long long nodes, double time_s, const char* method);
+  void accept_packing(const mip::RoutePacking& packing, Distance limit, double time_s);
+  PhaseSetup phase_setup();
+  void report_progress(const CbcModel& model) const;
+
+  const TopFormulation& f_;
+  const Instance& instance_;
+  const MipParams& params_;
+  const WarmStartHeuristic& heuristic_;
+  SolveContext& context_;
+  std::shared_ptr<mip::CutCounters> counters_;
+  Score reachable_score_ = 0;
+  Score granularity_ = 0;
+  ProofState state_;
+  std::optional<OsiClpSolverInterface> arc_model_;
+  bool in_distance_phase_ = false;
+};
+
+std::optional<WarmStartReport> ProofPipeline::warm_start() {
+  if (!params_.warm_start) return std::nullopt;
+  WarmStartReport report;
+  report.solution = nearest_neighbour_routes(instance_);
+  report.source = "nn";
+  if (heuristic_.solve && !context_.deadline.expired()) {
+    SolveContext sub;
+    sub.seed = Rng::derive(context_.seed, 0x6d6970 /* "mip" */).next();
+    Rng sub_rng(sub.seed);
+    sub.rng = &sub_rng;
+    sub.deadline = share_of_time_left(context_.deadline, kWarmStartShare);
+    sub.threads = context_.threads;
+    Solution found = heuristic_.solve(instance_, sub);
+    if (is_better(objective(instance_, found), objective(instance_, report.solution))) {
+      report.solution = std::move(found);
+      report.source = heuristic_.name;
+    }
+  }
+  report.value = objective(instance_, report.solution);
+  if (mip::encode_solution(f_, instance_, report.solution, state_.incumbent)) {
+    state_.incumbent_score = score_of(f_, state_.incumbent);
+  } else {
+    state_.incumbent.clear();
+  }
+  return report;
+}
+
+std::optional<ScoreColumnGenerationReport> ProofPipeline::score_column_generation(
+    const std::optional<WarmStartReport>& warm) {
+  if (!params_.route_bound || context_.deadline.expired()) return std::nullopt;
+  const bool have_start = !state_.incumbent.empty();
+  mip::RouteBoundOptions options;
+  if (have_start) {
+    const double next_step = static_cast<double>(state_.incumbent_score + granularity_);
+    options.stop_below = next_step - kStopBelowMargin * std::max(1.0, next_step);
+  }
+  ScoreColumnGenerationReport report;
+  report.bound = mip::compute_score_bound(f_, mip::local_routes(f_, instance_, warm ? warm->solution : Solution{}),
+                                          options, stage_deadline());
+  state_.route_bound = report.bound;
+  if (std::isfinite(report.bound.bound)) {
+    const Score start_score = have_start ? state_.incumbent_score : 0;
+    const Score rounded = round_score_bound(report.bound.bound, granularity_);
+    report.below_start = rounded < start_score;
+    state_.score_cap = std::min(state_.score_cap, std::max(start_score, rounded));
+  }
+  return report;
+}
+
+std::optional<ScoreEnumerationReport> ProofPipeline::score_enumeration() {
+  const bool have_start = !state_.incumbent.empty();
+  if (!params_.route_enumeration || !have_start || !state_.route_bound || state_.score_cap <= state_.incumbent_score ||
+      !std::isfinite(state_.route_bound->bound) || context_.deadline.expired()) {
+    return std::nullopt;
+  }
+  ScoreEnumerationReport report;
+  report.packing = mip::pack_enumerated_routes(f_, *state_.route_bound, state_.incumbent_score + granularity_,
+                                               mip::PackingGoal::most_score, mip::EnumerationOptions{},
+                                               stage_deadline());
+  const mip::RoutePacking& packing = report.packing;
+  if (!packing.complete) return report;
+  if (!packing.found) {
+    state_.score_cap = state_.incumbent_score;  // proven: nothing reaches the next score step
+    return report;
+  }
+  // A better solution than the start (its routes were enumerated, so they fit the range).
+  std::vector<double> better;
+  if (mip::encode_solution(f_, instance_, mip::global_routes(f_, packing.routes), better)) {
+    state_.incumbent = std::move(better);
+    state_.incumbent_score = score_of(f_, state_.incumbent);
+    report.better_start = Objective{state_.incumbent_score, distance_of(f_, state_.incumbent.data())};
+  }
+  return report;
+}
+
+void ProofPipeline::build_arc_model() {
+  arc_model_ = build_lp(f_, context_.deadline);
+  if (arc_model_ && state_.score_cap < reachable_score_) {
+    // A valid cut: no solution scores more than the route bound.
+    arc_model_->addRow(score_row(f_), -COIN_DBL_MAX, static_cast<double>(state_.score_cap));
+  }
+  // Phase 1 maximises the score (CBC minimises, so the objective is −score).
+  for (int t = 1; arc_model_ && t <= f_.num_targets(); ++t) {
+    arc_model_->setObjCoeff(f_.y_column(t), -static_cast<double>(f_.score[static_cast<std::size_t>(t)]));
+  }
+}
+
+void ProofPipeline::report_progress(const CbcModel& model) const {
+  if (!context_.progress) return;
+  Progress progress;
+  progress.iteration = model.getNodeCount();
+  if (model.bestSolution() != nullptr) {
+    std::vector<double> values(model.bestSolution(), model.bestSolution() + f_.num_columns());
+    progress.best_score = score_of(f_, values);
+    progress.best_distance = distance_of(f_, values.data());
+  }
+  progress.bound = in_distance_phase_
+                       ? static_cast<double>(state_.incumbent_score)
+                       : static_cast<double>(std::min(state_.score_cap,
+                                                      round_score_bound(-model.getBestPossibleObjValue(), granularity_)));
+  context_.progress(progress);
+}
+
+PhaseSetup ProofPipeline::phase_setup() {
+  PhaseSetup setup;
+  setup.formulation = &f_;
+  setup.instance = &instance_;
+  setup.params = &params_;
+  setup.deadline = &context_.deadline;
+  setup.counters = counters_;
+  setup.report = [this](const CbcModel& model) { report_progress(model); };
+  return setup;
+}
+
+BranchAndCutReport ProofPipeline::score_branch_and_cut() {
+  BranchAndCutReport report;
+  const bool have_start = !state_.incumbent.empty();
+  // When the start already meets the route bound, phase 1 has nothing left to prove.
+  if (!(have_start && state_.incumbent_score >= state_.score_cap)) {
+    if (arc_model_) {
+      PhaseSetup setup = phase_setup();
+      if (have_start) {
+        setup.start = &state_.incumbent;
+        setup.start_objective = -static_cast<double>(state_.incumbent_score);
+      }
+      report.phase = solve_phase(*arc_model_, setup);
+    } else {
+      report.phase.stopped = true;
+    }
+  }
+  const PhaseOutcome& phase = report.phase;
+  if (!phase.best.empty()) state_.incumbent = phase.best;
+  state_.incumbent_score = state_.incumbent.empty() ? 0 : score_of(f_, state_.incumbent);
+  state_.score_bound = state_.score_cap;
+  if (std::isfinite(phase.bound)) {
+    state_.score_bound = std::min(state_.score_cap, round_score_bound(-phase.bound, granularity_));
+  }
+  state_.score_bound = std::max(state_.score_bound, state_.incumbent_score);
+  state_.score_proven = phase.proven || state_.incumbent_score == state_.score_bound;
+  return report;
+}
+
+void ProofPipeline::prove_distance(std::vector<double> solution, long long nodes, double time_s, const char* method) {
+  state_.incumbent = std::move(solution);
+  state_.distance_method = method;
+  PhaseOutcome proof;
+  proof.ran = true;
+  proof.proven = true;
+  proof.best = state_.incumbent;
+  proof.objective = proof.bound = distance_of(f_, state_.incumbent.data());
+  proof.nodes = nodes;
+  proof.time_s = time_s;
+  state_.distance_by_routes = std::move(proof);
+}
+
+// A complete least-distance packing at the optimal score, no longer than `limit`, is the phase-2
+// optimum (its routes were enumerated, so they fit the range).
+void ProofPipeline::accept_packing(const mip::RoutePacking& packing, Distance limit, double time_s) {
+  std::vector<double> shortest;
+  if (packing.complete && packing.found && packing.best_score == state_.incumbent_score &&
+      mip::encode_solution(f_, instance_, mip::global_routes(f_, packing.routes), shortest) &&
+      distance_of(f_, shortest.data()) <= limit + kDistanceCutoffIncrement) {
+    prove_distance(std::move(shortest), packing.nodes, time_s, "route-enumeration");
+  }
+}
+
+std::optional<DistanceColumnGenerationReport> ProofPipeline::distance_column_generation() {
+  if (!distance_wanted() || !params_.route_bound || context_.deadline.expired()) return std::nullopt;
+  const Distance incumbent = distance_of(f_, state_.incumbent.data());
+  mip::RouteBoundOptions options;
+  options.stop_above = incumbent - kDistanceCutoffIncrement;
+  DistanceColumnGenerationReport report;
+  report.bound = mip::compute_distance_bound(f_, incumbent_routes(), state_.incumbent_score, options, stage_deadline());
+  if (std::isfinite(report.bound.bound)) state_.distance_lower = report.bound.bound;
+  if (std::isfinite(report.bound.bound) && report.bound.bound >= incumbent - kDistanceCutoffIncrement) {
+    prove_distance(state_.incumbent, 0, report.bound.time_s, "route-bound");
+  }
+  return report;
+}
+
+std::optional<DistanceEnumerationReport> ProofPipeline::distance_enumeration(
+    const std::optional<DistanceColumnGenerationReport>& lower) {
+  if (!distance_wanted() || state_.distance_by_routes || !params_.route_enumeration || context_.deadline.expired()) {
+    return std::nullopt;
+  }
+  DistanceEnumerationReport report;
+  const Distance incumbent = distance_of(f_, state_.incumbent.data());
+  if (lower && std::isfinite(lower->bound.bound)) {
+    // Its threshold weighs the distance, so it usually leaves far fewer routes than the score
+    // bound's (p3.3.r: 2 231 against 140 215), which is tried only when this one has no bound.
+    report.from_distance_bound = true;
+    mip::EnumerationOptions options;
+    options.known_distance = incumbent;
+    report.packing = mip::pack_enumerated_routes(f_, lower->bound.prices(f_), mip::distance_threshold(lower->bound, incumbent),
+                                                 state_.incumbent_score, mip::PackingGoal::least_distance, options,
+                                                 stage_deadline());
+    accept_packing(report.packing, incumbent, lower->bound.time_s + report.packing.time_s);
+    return report;
+  }
+  if (!state_.route_bound || !std::isfinite(state_.route_bound->bound)) return std::nullopt;
+  // Every solution with the optimal score is made of routes above the threshold for that score:
+  // the shortest packing of them is the proven phase-2 optimum. The threshold is tighter, and the
+  // routes fewer, with the converged LP's duals: column generation that stopped early for the
+  // score proof goes on here, from the proven solution's routes.
+  if (state_.route_bound->reached_stop) {
+    report.converged = mip::compute_score_bound(f_, incumbent_routes(), mip::RouteBoundOptions{}, stage_deadline());
+    if (std::isfinite(report.converged->bound)) state_.route_bound = report.converged;
+  }
+  report.packing = mip::pack_enumerated_routes(f_, *state_.route_bound, state_.incumbent_score,
+                                               mip::PackingGoal::least_distance, mip::EnumerationOptions{},
+                                               stage_deadline());
+  accept_packing(report.packing, incumbent, report.packing.time_s);
+  return report;
+}
+
+BranchAndCutReport ProofPipeline::distance_branch_and_cut() {
+  BranchAndCutReport report;
+  if (!distance_wanted() || state_.distance_by_routes) return report;
+  if (context_.deadline.expired() || !arc_model_) {
+    report.skipped_for_time = true;
+    return report;
+  }
+  OsiClpSolverInterface distance_lp(*arc_model_);
+  for (int t = 1; t <= f_.num_targets(); ++t) distance_lp.setObjCoeff(f_.y_column(t), 0.0);
+  for (std::size_t a = 0; a < f_.arcs.size(); ++a) distance_lp.setObjCoeff(f_.x_column(static_cast<int>(a)), f_.arcs[a].length);
+  // Scores are integers: >= best - 0.5 is the same as = best.
+  distance_lp.addRow(score_row(f_), static_cast<double>(state_.incumbent_score) - 0.5, COIN_DBL_MAX);
+  in_distance_phase_ = true;
+  PhaseSetup setup = phase_setup();
+  setup.start = &state_.incumbent;
+  setup.start_objective = distance_of(f_, state_.incumbent.data());
+  setup.cutoff_increment = kDistanceCutoffIncrement;
+  report.phase = solve_phase(distance_lp, setup);
+  PhaseOutcome& phase = report.phase;
+  if (!phase.best.empty() && score_of(f_, phase.best) == state_.incumbent_score &&
+      distance_of(f_, phase.best.data()) <= distance_of(f_, state_.incumbent.data())) {
+    state_.incumbent = phase.best;
+  }
+  // The distance bound stays valid beside CBC's (often far weaker) one: report the better.
+  if (!phase.proven && std::isfinite(state_.distance_lower)) phase.bound = std::max(phase.bound, state_.distance_lower);
+  return report;
+}
+
+// The details of a solve that got through preprocessing with targets to visit: every key written
+// here is listed in mip_solver.h and docs/mip.md.
+void write_details(nlohmann::json& details, const StageReports& reports, const ProofState& state,
+                   const mip::CutCounters& counters, const SolverStats& stats, Score final_score, bool repaired) {
+  if (reports.warm_start) {
+    const WarmStartReport& warm = *reports.warm_start;
+    details["warm_start"] = {{"source", warm.source}, {"score", warm.value.score}, {"distance", warm.value.distance}};
+  }
+  if (reports.score_column_generation) {
+    details["route_bound"] = reports.score_column_generation->bound.to_json();
+    // Tests watch this flag.
+    if (reports.score_column_generation->below_start) details["route_bound_below_start"] = true;
+  }
+  if (reports.score_enumeration) {
+    details["route_enumeration"] = reports.score_enumeration->packing.to_json();
+    if (const auto& better = reports.score_enumeration->better_start) {
+      details["warm_start"]["source"] = "route-enumeration";
+      details["warm_start"]["score"] = better->score;
+      details["warm_start"]["distance"] = better->distance;
+    }
+  }
+  details["route_bound_cap"] = state.score_cap;
+  if (reports.distance_column_generation) {
+    details["distance_route_bound"] = reports.distance_column_generation->bound.to_json();
+  }
+  if (const auto& enumeration = reports.distance_enumeration) {
+    if (enumeration->converged) details["route_bound_distance_phase"] = enumeration->converged->to_json();
+    details[enumeration->from_distance_bound ? "distance_bound_enumeration" : "distance_enumeration"] =
+        enumeration->packing.to_json();
+  }
+  const PhaseOutcome& score_phase = reports.score_branch_and_cut.phase;
+  const PhaseOutcome& distance_phase =
+      state.distance_by_routes ? *state.distance_by_routes : reports.distance_branch_and_cut.phase;
+  const Score bound = state.score_bound;
+  details["bound"] = bound;
+  details["optimal"] = stats.optimal;
+  details["gap"] = bound > 0 ? static_cast<double>(bound - final_score) / static_cast<double>(bound) : 0.0;
+  details["nodes"] = stats.iterations;
+  details["cuts"] = {{"connectivity", counters.connectivity},
+                     {"incompatibility", counters.incompatibility},
+                     {"infeasible_path", counters.infeasible_path}};
+  details["separation_calls"] = counters.calls;
+  details["rejected_incumbents"] = counters.rejected_incumbents;
+  details["root_lp_bound"] = std::isfinite(score_phase.root_lp) ? nlohmann::json(-score_phase.root_lp) : nlohmann::json(nullptr);
+  details["phase"] = {{"score", phase_json(score_phase, -1.0)}, {"distance", phase_json(distance_phase, 1.0)}};
+  details["phase"]["score"]["proven"] = state.score_proven;
+  details["phase"]["distance"]["skipped_for_time"] = reports.distance_branch_and_cut.skipped_for_time;
+  details["phase"]["distance"]["method"] = state.distance_method;
+  if (repaired) details["repaired"] = true;
+}
+
 class MipSolver final : public Solver {
  public:
-  explicit MipSolver(MipParams params) : params_(params) {}
+  MipSolver(MipParams params, WarmStartHeuristic heuristic) : params_(std::move(params)), heuristic_(std::move(heuristic)) {}
   std::string name() const override { return "mip"; }
   nlohmann::json parameters() const override { return params_.to_json(); }
   SolveResult solve(const Instance& instance, SolveContext& context) override;
 
  private:
-  // The best of NN and (when registered) the warm-start heuristic's run, as a feasible solution.
-  Solution warm_start(const Instance& instance, SolveContext& context, nlohmann::json& details) const;
-
   MipParams params_;
+  WarmStartHeuristic heuristic_;
 };
-
-Solution MipSolver::warm_start(const Instance& instance, SolveContext& context,
-                               nlohmann::json& details) const {
-  Solution best = nearest_neighbour_routes(instance);
-  std::string source = "nn";
-  const std::string& heuristic = params_.warm_start_solver;
-  const std::vector<std::string> names = solver_names();
-  const bool registered = std::find(names.begin(), names.end(), heuristic) != names.end();
-  const bool wanted = heuristic == "mmas-ls" || (heuristic == "mmas" && params_.warm_start_iterations > 0);
-  if (wanted && registered && !context.deadline.expired()) {
-    SolverOptions options;
-    options.mmas.iterations = params_.warm_start_iterations;
-    // A quarter of the time left at most: the MIP needs the rest.
-    SolveContext sub;
-    sub.seed = Rng::derive(context.seed, 0x6d6970 /* "mip" */).next();
-    Rng sub_rng(sub.seed);
-    sub.rng = &sub_rng;
-    sub.deadline = share_of_time_left(context.deadline, 0.25);
-    sub.threads = context.threads;
-    const SolveResult found = make_solver(heuristic, options)->solve(instance, sub);
-    if (is_better(objective(instance, found.solution), objective(instance, best))) {
-      best = found.solution;
-      source = heuristic;
-    }
-  }
-  const Objective value = objective(instance, best);
-  details["warm_start"] = {{"source", source}, {"score", value.score}, {"distance", value.distance}};
-  return best;
-}
 
 SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   SolveResult result;
   nlohmann::json& details = result.stats.details;
-  // Seconds spent in each step, for reports and for seeing where a time limit went.
-  nlohmann::json& step_times = details["step_times_s"];
-  double step_started = context.deadline.elapsed_s();
-  const auto step_done = [&](const char* step) {
-    const double now = context.deadline.elapsed_s();
-    step_times[step] = now - step_started;
-    step_started = now;
-  };
+  StepTimes steps(context.deadline);
   const TopFormulation formulation = mip::build_formulation(instance, context.deadline);
-  step_done("preprocessing");
+  steps.done("preprocessing");
   if (formulation.cut_short) {
     // No model to solve before the deadline: the nearest-neighbour routes, and the bound every
     // routable target gives (valid on any matrix).
     result.solution = without_empty_routes(nearest_neighbour_routes(instance));
     result.stats.bound = static_cast<double>(routable_score(instance));
     result.stats.interrupted = true;
+    details["step_times_s"] = steps.json();
     details["stopped_in"] = "preprocessing";
     details["bound"] = *result.stats.bound;
     details["optimal"] = false;
@@ -447,18 +858,11 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   details["arcs"] = formulation.arcs.size();
   details["conflict_pairs"] = conflict_pairs / 2;
 
-  Score reachable_score = 0;
-  Score granularity = 0;
-  for (int t = 1; t <= formulation.num_targets(); ++t) {
-    reachable_score += formulation.score[static_cast<std::size_t>(t)];
-    granularity = std::gcd(granularity, formulation.score[static_cast<std::size_t>(t)]);
-  }
-  if (granularity <= 0) granularity = 1;
-
   if (formulation.num_targets() == 0) {
     // Nothing is reachable: staying at the base is optimal in both phases.
     result.stats.optimal = true;
     result.stats.bound = 0.0;
+    details["step_times_s"] = steps.json();
     details["bound"] = 0;
     details["optimal"] = true;
     details["gap"] = 0.0;
@@ -470,268 +874,46 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     return result;
   }
 
-  std::vector<double> start;
-  bool have_start = false;
-  Solution warm;
-  if (params_.warm_start) {
-    warm = warm_start(instance, context, details);
-    have_start = mip::encode_solution(formulation, instance, warm, start);
-  }
-  Score start_score = have_start ? score_of(formulation, start) : 0;
+  // The stages, in order; each may leave the rest less to prove.
+  ProofPipeline pipeline(formulation, instance, params_, heuristic_, context);
+  StageReports reports;
+  reports.warm_start = pipeline.warm_start();
+  reports.score_column_generation = pipeline.score_column_generation(reports.warm_start);
+  reports.score_enumeration = pipeline.score_enumeration();
+  steps.done("warm_start_and_route_bound");
+  pipeline.build_arc_model();
+  steps.done("lp_build");
+  reports.score_branch_and_cut = pipeline.score_branch_and_cut();
+  steps.done("score_phase");
+  reports.distance_column_generation = pipeline.distance_column_generation();
+  reports.distance_enumeration = pipeline.distance_enumeration(reports.distance_column_generation);
+  reports.distance_branch_and_cut = pipeline.distance_branch_and_cut();
+  steps.done("distance_phase");
 
-  // The route bound caps the score before branch-and-cut starts.
-  Score score_cap = reachable_score;
-  std::optional<mip::ScoreBound> route_bound_kept;  // its duals also serve phase 2
-  if (params_.route_bound && !context.deadline.expired()) {
-    mip::RouteBoundOptions bound_options;
-    if (have_start) {
-      // Enough once the bound rounds down to the start's score (with room for round_score_bound's
-      // tolerance): that is the proof.
-      const double next_step = static_cast<double>(start_score + granularity);
-      bound_options.stop_below = next_step - 2e-6 * std::max(1.0, next_step);
-    }
-    route_bound_kept = mip::compute_score_bound(formulation, mip::local_routes(formulation, instance, warm), bound_options,
-                                                share_of_time_left(context.deadline, params_.route_bound_share));
-    const mip::ScoreBound& route_bound = *route_bound_kept;
-    details["route_bound"] = route_bound.to_json();
-    if (std::isfinite(route_bound.bound)) {
-      const Score rounded = round_score_bound(route_bound.bound, granularity);
-      // Below a feasible score it would be an LP accident, never a proof: tests watch this flag.
-      if (rounded < start_score) details["route_bound_below_start"] = true;
-      score_cap = std::min(score_cap, std::max(start_score, rounded));
-    }
-    if (params_.route_enumeration && have_start && score_cap > start_score && std::isfinite(route_bound.bound) &&
-        !context.deadline.expired()) {
-      // Is there a solution one score step better than the start? Only routes the duals price
-      // high enough can be part of it.
-      const mip::RoutePacking packing =
-          mip::pack_enumerated_routes(formulation, route_bound, start_score + granularity, mip::PackingGoal::most_score,
-                                      mip::EnumerationOptions{}, share_of_time_left(context.deadline, params_.route_bound_share));
-      details["route_enumeration"] = packing.to_json();
-      if (packing.complete) {
-        if (!packing.found) {
-          score_cap = start_score;  // proven: nothing reaches the next score step
-        } else {
-          // A better solution than the start (its routes were enumerated, so they fit the range).
-          std::vector<double> better;
-          if (mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), better)) {
-            start = std::move(better);
-            start_score = score_of(formulation, start);
-            details["warm_start"]["source"] = "route-enumeration";
-            details["warm_start"]["score"] = start_score;
-            details["warm_start"]["distance"] = distance_of(formulation, start.data());
-          }
-        }
-      }
-    }
-  }
-  details["route_bound_cap"] = score_cap;
-  step_done("warm_start_and_route_bound");
-
-  // Without an LP (the deadline came while it was built) both phases are skipped as stopped.
-  std::optional<OsiClpSolverInterface> built = build_lp(formulation, context.deadline);
-  OsiClpSolverInterface lp = built ? std::move(*built) : OsiClpSolverInterface();
-  if (built && score_cap < reachable_score) {
-    // A valid cut: no solution scores more than the route bound.
-    lp.addRow(score_row(formulation), -COIN_DBL_MAX, static_cast<double>(score_cap));
-  }
-  step_done("lp_build");
-  auto counters = std::make_shared<mip::CutCounters>();
-
-  // Phase 1: maximise the score (CBC minimises, so the objective is -score).
-  for (int t = 1; built && t <= formulation.num_targets(); ++t) {
-    lp.setObjCoeff(formulation.y_column(t), -static_cast<double>(formulation.score[static_cast<std::size_t>(t)]));
-  }
-  bool in_distance_phase = false;
-  Score proven_score = 0;
-  const auto report = [&](const CbcModel& model) {
-    if (!context.progress) return;
-    Progress progress;
-    progress.iteration = model.getNodeCount();
-    if (model.bestSolution() != nullptr) {
-      std::vector<double> values(model.bestSolution(), model.bestSolution() + formulation.num_columns());
-      progress.best_score = score_of(formulation, values);
-      progress.best_distance = distance_of(formulation, values.data());
-    }
-    progress.bound = in_distance_phase ? static_cast<double>(proven_score)
-                                       : static_cast<double>(std::min(
-                                             score_cap, round_score_bound(-model.getBestPossibleObjValue(), granularity)));
-    context.progress(progress);
-  };
-
-  PhaseSetup setup;
-  setup.formulation = &formulation;
-  setup.instance = &instance;
-  setup.params = &params_;
-  setup.deadline = &context.deadline;
-  setup.counters = counters;
-  setup.report = report;
-  if (have_start) {
-    setup.start = &start;
-    setup.start_objective = -static_cast<double>(start_score);
-  }
-  // When the start already meets the route bound, phase 1 has nothing left to prove.
-  const bool start_meets_cap = have_start && start_score >= score_cap;
-  PhaseOutcome score_phase;
-  if (!start_meets_cap) {
-    if (built) {
-      score_phase = solve_phase(lp, setup);
-    } else {
-      score_phase.stopped = true;
-    }
-  }
-  step_done("score_phase");
-
-  std::vector<double> best = score_phase.best.empty() ? (have_start ? start : std::vector<double>{})
-                                                      : score_phase.best;
-  const Score best_score = best.empty() ? 0 : score_of(formulation, best);
-  Score score_bound = score_cap;
-  if (std::isfinite(score_phase.bound)) {
-    score_bound = std::min(score_cap, round_score_bound(-score_phase.bound, granularity));
-  }
-  score_bound = std::max(score_bound, best_score);
-  const bool score_proven = score_phase.proven || best_score == score_bound;
-
-  // Phase 2: the shortest set of routes with the proven score.
-  PhaseOutcome distance_phase;
-  bool distance_skipped_for_time = false;
-  bool distance_by_routes = false;
-  const bool distance_wanted = params_.distance_phase && score_proven && !best.empty();
-  bool distance_enumerated = false;  // the distance bound's enumeration ran (complete or not)
-  double distance_lower = -std::numeric_limits<double>::infinity();  // the distance bound, when finite
-  const char* distance_method = "branch-and-cut";
-  const auto prove_distance = [&](const std::vector<double>& solution, long long nodes, double time_s, const char* method) {
-    best = solution;
-    distance_by_routes = true;
-    distance_method = method;
-    distance_phase.ran = true;
-    distance_phase.proven = true;
-    distance_phase.best = best;
-    distance_phase.objective = distance_phase.bound = distance_of(formulation, best.data());
-    distance_phase.nodes = nodes;
-    distance_phase.time_s = time_s;
-  };
-  // A complete least-distance packing at the optimal score, no longer than `limit`, is the phase-2
-  // optimum (its routes were enumerated, so they fit the range).
-  const auto accept_packing = [&](const mip::RoutePacking& packing, Distance limit, double time_s) {
-    std::vector<double> shortest;
-    if (packing.complete && packing.found && packing.best_score == best_score &&
-        mip::encode_solution(formulation, instance, mip::global_routes(formulation, packing.routes), shortest) &&
-        distance_of(formulation, shortest.data()) <= limit + kDistanceCutoffIncrement) {
-      prove_distance(shortest, packing.nodes, time_s, "route-enumeration");
-    }
-  };
-  // The proven solution's routes start both column generations below.
-  const auto proven_routes = [&] {
-    return mip::local_routes(formulation, instance, mip::decode_solution(formulation, best.data()));
-  };
-  if (distance_wanted && params_.route_bound && !context.deadline.expired()) {
-    // The route LP of phase 2 (min distance, score at least the optimum) bounds the distance from
-    // below; it proves the incumbent, or its duals leave few routes for a shortest packing. Its
-    // threshold weighs the distance, so it usually leaves far fewer routes than the score bound's
-    // (p3.3.r: 2 231 against 140 215), which is tried only when this one has no bound.
-    const Distance incumbent = distance_of(formulation, best.data());
-    mip::RouteBoundOptions lower_options;
-    lower_options.stop_above = incumbent - kDistanceCutoffIncrement;
-    const mip::DistanceBound lower = mip::compute_distance_bound(formulation, proven_routes(), best_score, lower_options,
-                                                              share_of_time_left(context.deadline, params_.route_bound_share));
-    details["distance_route_bound"] = lower.to_json();
-    if (std::isfinite(lower.bound)) distance_lower = lower.bound;
-    if (std::isfinite(lower.bound) && lower.bound >= incumbent - kDistanceCutoffIncrement) {
-      prove_distance(best, 0, lower.time_s, "route-bound");
-    } else if (std::isfinite(lower.bound) && params_.route_enumeration && !context.deadline.expired()) {
-      distance_enumerated = true;
-      mip::EnumerationOptions enumeration_options;
-      enumeration_options.known_distance = incumbent;
-      const mip::RoutePacking packing = mip::pack_enumerated_routes(
-          formulation, lower.prices(formulation), mip::distance_threshold(lower, incumbent), best_score,
-          mip::PackingGoal::least_distance, enumeration_options,
-          share_of_time_left(context.deadline, params_.route_bound_share));
-      details["distance_bound_enumeration"] = packing.to_json();
-      accept_packing(packing, incumbent, lower.time_s + packing.time_s);
-    }
-  }
-  if (distance_wanted && !distance_by_routes && !distance_enumerated && params_.route_enumeration &&
-      route_bound_kept && std::isfinite(route_bound_kept->bound) && !context.deadline.expired()) {
-    // Every solution with the optimal score is made of routes above the threshold for that score:
-    // the shortest packing of them is the proven phase-2 optimum. The threshold is tighter, and the
-    // routes fewer, with the converged LP's duals: column generation that stopped early for the
-    // score proof goes on here, from the proven solution's routes.
-    if (route_bound_kept->reached_stop) {
-      const mip::ScoreBound converged = mip::compute_score_bound(formulation, proven_routes(), mip::RouteBoundOptions{},
-                                                                 share_of_time_left(context.deadline, params_.route_bound_share));
-      details["route_bound_distance_phase"] = converged.to_json();
-      if (std::isfinite(converged.bound)) route_bound_kept = converged;
-    }
-    const mip::RoutePacking packing =
-        mip::pack_enumerated_routes(formulation, *route_bound_kept, best_score, mip::PackingGoal::least_distance,
-                                    mip::EnumerationOptions{}, share_of_time_left(context.deadline, params_.route_bound_share));
-    details["distance_enumeration"] = packing.to_json();
-    accept_packing(packing, distance_of(formulation, best.data()), packing.time_s);
-  }
-  if (distance_wanted && !distance_by_routes) {
-    if (context.deadline.expired() || !built) {
-      distance_skipped_for_time = true;
-    } else {
-      OsiClpSolverInterface distance_lp(lp);
-      for (int t = 1; t <= formulation.num_targets(); ++t) distance_lp.setObjCoeff(formulation.y_column(t), 0.0);
-      for (std::size_t a = 0; a < formulation.arcs.size(); ++a) {
-        distance_lp.setObjCoeff(formulation.x_column(static_cast<int>(a)), formulation.arcs[a].length);
-      }
-      // Scores are integers: >= best - 0.5 is the same as = best.
-      distance_lp.addRow(score_row(formulation), static_cast<double>(best_score) - 0.5, COIN_DBL_MAX);
-      in_distance_phase = true;
-      proven_score = best_score;
-      setup.start = &best;
-      setup.start_objective = distance_of(formulation, best.data());
-      setup.cutoff_increment = kDistanceCutoffIncrement;
-      distance_phase = solve_phase(distance_lp, setup);
-      if (!distance_phase.best.empty() && score_of(formulation, distance_phase.best) == best_score &&
-          distance_of(formulation, distance_phase.best.data()) <= distance_of(formulation, best.data())) {
-        best = distance_phase.best;
-      }
-      // The distance bound stays valid beside CBC's (often far weaker) one: report the better.
-      if (!distance_phase.proven && std::isfinite(distance_lower)) {
-        distance_phase.bound = std::max(distance_phase.bound, distance_lower);
-      }
-    }
-  }
-
-  step_done("distance_phase");
-
-  Solution solution = best.empty() ? Solution{} : mip::decode_solution(formulation, best.data());
+  const ProofState& state = pipeline.state();
+  Solution solution = state.incumbent.empty() ? Solution{} : mip::decode_solution(formulation, state.incumbent.data());
   const bool repaired = repair_ranges(instance, solution);
   result.solution = without_empty_routes(std::move(solution));
   const Score final_score = objective(instance, result.solution).score;
-
-  result.stats.optimal = score_proven && !repaired && final_score == score_bound;
-  result.stats.bound = static_cast<double>(score_bound);
+  const PhaseOutcome& score_phase = reports.score_branch_and_cut.phase;
+  const PhaseOutcome& distance_phase =
+      state.distance_by_routes ? *state.distance_by_routes : reports.distance_branch_and_cut.phase;
+  result.stats.optimal = state.score_proven && !repaired && final_score == state.score_bound;
+  result.stats.bound = static_cast<double>(state.score_bound);
   result.stats.iterations = score_phase.nodes + distance_phase.nodes;
-  result.stats.interrupted = score_phase.stopped || distance_phase.stopped || distance_skipped_for_time;
-  details["bound"] = score_bound;
-  details["optimal"] = result.stats.optimal;
-  details["gap"] = score_bound > 0 ? static_cast<double>(score_bound - final_score) / static_cast<double>(score_bound) : 0.0;
-  details["nodes"] = result.stats.iterations;
-  details["cuts"] = {{"connectivity", counters->connectivity},
-                     {"incompatibility", counters->incompatibility},
-                     {"infeasible_path", counters->infeasible_path}};
-  details["separation_calls"] = counters->calls;
-  details["rejected_incumbents"] = counters->rejected_incumbents;
-  details["root_lp_bound"] = std::isfinite(score_phase.root_lp) ? nlohmann::json(-score_phase.root_lp) : nlohmann::json(nullptr);
-  details["phase"] = {{"score", phase_json(score_phase, -1.0)}, {"distance", phase_json(distance_phase, 1.0)}};
-  details["phase"]["score"]["proven"] = score_proven;
-  details["phase"]["distance"]["skipped_for_time"] = distance_skipped_for_time;
-  details["phase"]["distance"]["method"] = distance_method;
-  if (repaired) details["repaired"] = true;
+  result.stats.interrupted =
+      score_phase.stopped || distance_phase.stopped || reports.distance_branch_and_cut.skipped_for_time;
+  details["step_times_s"] = steps.json();
+  write_details(details, reports, state, pipeline.counters(), result.stats, final_score, repaired);
   result.stats.time_s = context.deadline.elapsed_s();
   return result;
 }
 
 }  // namespace
 
-std::unique_ptr<Solver> make_mip_solver(const MipParams& params) {
+std::unique_ptr<Solver> make_mip_solver(const MipParams& params, WarmStartHeuristic heuristic) {
   params.validate();
-  return std::make_unique<MipSolver>(params);
+  return std::make_unique<MipSolver>(params, std::move(heuristic));
 }
 
 }  // namespace uavcover

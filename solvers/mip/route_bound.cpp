@@ -692,7 +692,7 @@ RoutePrices prices_of(const TopFormulation& f, const ColumnGeneration& run, doub
 
 nlohmann::json ScoreBound::to_json() const { return column_generation_json(*this, bound, "reached_stop_below", false); }
 nlohmann::json DistanceBound::to_json() const {
-  return column_generation_json(*this, bound, "reached_stop_above", true);
+  return column_generation_json(*this, bound, "reached_stop_below", true);
 }
 
 ScoreBound compute_score_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,

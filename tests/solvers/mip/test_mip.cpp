@@ -12,6 +12,7 @@
 #include "models/random.h"
 #include "solvers/exact_dp/exact_dp_solver.h"
 #include "solvers/mip/mip_solver.h"
+#include "solvers/registry.h"
 #include "validation/validator.h"
 #include "tests/solvers/tiny_instance.h"
 
@@ -45,7 +46,7 @@ bool distance_proven(const SolveResult& result) {
 // `method`, when given, receives how phase 2 was proven ("route-enumeration" or "branch-and-cut").
 void expect_matches_oracle(const Instance& instance, const MipParams& params, int trial,
                            std::string* method = nullptr) {
-  const SolveResult mip = run(make_mip_solver(params), instance);
+  const SolveResult mip = run(make_mip_solver(params, mip_warm_start(params)), instance);
   const SolveResult dp = run(make_exact_dp_solver({}), instance);
   const ValidationReport report = validate(instance, mip.solution);
   ASSERT_TRUE(report.ok()) << "trial " << trial << ": " << report.summary();
@@ -125,7 +126,7 @@ TEST(Mip, CoincidentTargetsCannotFormAFreeCycle) {
     const Instance instance = make_instance(spec);
     expect_matches_oracle(instance, bare, 0);
     expect_matches_oracle(instance, MipParams{}, 1);
-    const SolveResult result = run(make_mip_solver(bare), instance);
+    const SolveResult result = run(make_mip_solver(bare, mip_warm_start(bare)), instance);
     EXPECT_EQ(objective(instance, result.solution).score, 2);
   }
 }
@@ -134,7 +135,7 @@ TEST(Mip, BrokenTriangleInequalityIsHandled) {
   // Raw depot distances would drop target 2 (round trip 20); the shortest-path bounds must keep it.
   const Instance instance = testing::shortcut_instance(1, 4.0);
   expect_matches_oracle(instance, MipParams{}, 0);
-  const SolveResult all = run(make_mip_solver({}), instance);
+  const SolveResult all = run(make_mip_solver({}, mip_warm_start({})), instance);
   EXPECT_EQ(objective(instance, all.solution).score, 3);
   expect_matches_oracle(instance.with_fleet(1, 3.0), MipParams{}, 1);
   expect_matches_oracle(instance.with_fleet(2, 3.0), MipParams{}, 2);
@@ -145,7 +146,7 @@ TEST(Mip, NothingReachable) {
   spec.targets = {{10.0, 0.0}, {0.0, 10.0}};
   spec.scores = {1, 1};
   spec.range = 5.0;
-  const SolveResult result = run(make_mip_solver({}), make_instance(spec));
+  const SolveResult result = run(make_mip_solver({}, mip_warm_start({})), make_instance(spec));
   EXPECT_TRUE(result.solution.routes.empty());
   EXPECT_TRUE(result.stats.optimal);
   EXPECT_EQ(result.stats.bound.value_or(-1.0), 0.0);
@@ -156,7 +157,7 @@ TEST(Mip, ExpiredDeadlineStillReturnsAFeasibleSolution) {
   Spec spec = random_spec(rng, 10);
   spec.uavs = 2;
   const Instance instance = make_instance(spec);
-  const SolveResult result = run(make_mip_solver({}), instance, 1e-9);
+  const SolveResult result = run(make_mip_solver({}, mip_warm_start({})), instance, 1e-9);
   EXPECT_TRUE(validate(instance, result.solution).ok());
   EXPECT_TRUE(result.stats.interrupted);
   ASSERT_TRUE(result.stats.bound.has_value());
@@ -176,7 +177,7 @@ TEST(Mip, ExpiredDeadlineStopsInPreprocessingWithTheTrivialBound) {
   Rng context_rng(1);
   context.rng = &context_rng;
   context.deadline = Deadline(0.0, &stop);
-  const SolveResult result = make_mip_solver({})->solve(instance, context);
+  const SolveResult result = make_mip_solver({}, mip_warm_start({}))->solve(instance, context);
   EXPECT_TRUE(validate(instance, result.solution).ok());
   EXPECT_TRUE(result.stats.interrupted);
   EXPECT_FALSE(result.stats.optimal);
@@ -197,7 +198,7 @@ TEST(Mip, TinyLimitsGiveValidAnswersAndBounds) {
     const Score optimum = objective(instance, run(make_exact_dp_solver({}), instance).solution).score;
     for (const double limit : {1e-6, 1e-4, 1e-3, 3e-3, 1e-2, 3e-2}) {
       SCOPED_TRACE("trial " + std::to_string(trial) + " limit " + std::to_string(limit));
-      const SolveResult result = run(make_mip_solver({}), instance, limit);
+      const SolveResult result = run(make_mip_solver({}, mip_warm_start({})), instance, limit);
       const ValidationReport report = validate(instance, result.solution);
       EXPECT_TRUE(report.ok()) << report.summary();
       ASSERT_TRUE(result.stats.bound.has_value());
@@ -218,7 +219,7 @@ TEST(Mip, ScoreOnlyWhenTheDistancePhaseIsOff) {
   for (int trial = 0; trial < 6; ++trial) {
     const Instance instance = make_instance(random_spec(rng, 8));
     expect_matches_oracle(instance, params, trial);
-    const SolveResult result = run(make_mip_solver(params), instance);
+    const SolveResult result = run(make_mip_solver(params, mip_warm_start(params)), instance);
     EXPECT_FALSE(result.stats.details["phase"]["distance"].value("ran", true));
   }
 }
@@ -226,8 +227,8 @@ TEST(Mip, ScoreOnlyWhenTheDistancePhaseIsOff) {
 TEST(Mip, SameInputSameAnswer) {
   Rng rng(3);
   const Instance instance = make_instance(random_spec(rng, 10));
-  const SolveResult first = run(make_mip_solver({}), instance);
-  const SolveResult second = run(make_mip_solver({}), instance);
+  const SolveResult first = run(make_mip_solver({}, mip_warm_start({})), instance);
+  const SolveResult second = run(make_mip_solver({}, mip_warm_start({})), instance);
   ASSERT_EQ(first.solution.routes.size(), second.solution.routes.size());
   for (std::size_t r = 0; r < first.solution.routes.size(); ++r) {
     EXPECT_EQ(first.solution.routes[r].targets, second.solution.routes[r].targets);
@@ -241,7 +242,7 @@ TEST(Mip, ReportsDetails) {
   const Instance instance = make_instance(spec);
   MipParams arc_model_only;
   arc_model_only.route_bound = false;
-  const SolveResult result = run(make_mip_solver(arc_model_only), instance);
+  const SolveResult result = run(make_mip_solver(arc_model_only, mip_warm_start(arc_model_only)), instance);
   const nlohmann::json& details = result.stats.details;
   for (const char* key : {"bound", "optimal", "gap", "nodes", "cuts", "phase", "root_lp_bound"}) {
     EXPECT_TRUE(details.contains(key)) << key;
@@ -253,7 +254,7 @@ TEST(Mip, ReportsDetails) {
   // The root LP bound is a relaxation: never below the proven optimum.
   EXPECT_GE(details["root_lp_bound"].get<double>() + 1e-6, details["bound"].get<double>());
 
-  const SolveResult with_routes = run(make_mip_solver({}), instance);
+  const SolveResult with_routes = run(make_mip_solver({}, mip_warm_start({})), instance);
   const nlohmann::json& route_bound = with_routes.stats.details["route_bound"];
   for (const char* key : {"bound", "converged", "elementary", "lp_value", "rounds", "columns", "labels", "time_s"}) {
     EXPECT_TRUE(route_bound.contains(key)) << key;
@@ -267,14 +268,14 @@ TEST(Mip, ReportsDetails) {
 TEST(Mip, RejectsBadParameters) {
   MipParams params;
   params.warm_start_iterations = -1;
-  EXPECT_THROW(make_mip_solver(params), std::invalid_argument);
+  EXPECT_THROW(make_mip_solver(params, mip_warm_start(params)), std::invalid_argument);
   MipParams unknown_heuristic;
   unknown_heuristic.warm_start_solver = "vroom";
-  EXPECT_THROW(make_mip_solver(unknown_heuristic), std::invalid_argument);
+  EXPECT_THROW(make_mip_solver(unknown_heuristic, mip_warm_start(unknown_heuristic)), std::invalid_argument);
   for (const double share : {0.0, -0.5, 1.5}) {
     MipParams bad_share;
     bad_share.route_bound_share = share;
-    EXPECT_THROW(make_mip_solver(bad_share), std::invalid_argument) << share;
+    EXPECT_THROW(make_mip_solver(bad_share, mip_warm_start(bad_share)), std::invalid_argument) << share;
   }
 }
 
@@ -287,7 +288,7 @@ TEST(Mip, EveryWarmStartGivesTheSameOptimum) {
   for (const char* heuristic : {"nn", "mmas", "mmas-ls"}) {
     MipParams params;
     params.warm_start_solver = heuristic;
-    const SolveResult result = run(make_mip_solver(params), instance);
+    const SolveResult result = run(make_mip_solver(params, mip_warm_start(params)), instance);
     ASSERT_TRUE(result.stats.optimal) << heuristic;
     const std::string source = result.stats.details["warm_start"]["source"].get<std::string>();
     // The heuristic's solution is used only when it beats NN's.

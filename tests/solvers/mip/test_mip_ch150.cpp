@@ -118,7 +118,7 @@ TEST(MipCh150, RootLpCutShortByTheDeadlineClaimsNoBound) {
   const Instance instance = load_instance("ch150", load);
   MipParams params;
   params.distance_phase = false;
-  const auto solver = make_mip_solver(params);
+  const auto solver = make_mip_solver(params, mip_warm_start(params));
   SolveContext context;
   Rng rng(context.seed);
   context.rng = &rng;

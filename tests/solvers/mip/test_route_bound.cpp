@@ -16,6 +16,7 @@
 #include "models/random.h"
 #include "solvers/exact_dp/exact_dp_solver.h"
 #include "solvers/mip/mip_solver.h"
+#include "solvers/registry.h"
 #include "solvers/mip/route_bound.h"
 #include "solvers/mip/route_enumeration.h"
 #include "solvers/mip/top_formulation.h"
@@ -65,7 +66,7 @@ TEST(RouteBound, NeverBelowTheOptimum) {
     arc_model_only.warm_start = false;
     arc_model_only.distance_phase = false;
     SolveContext context;
-    const SolveResult arc = make_mip_solver(arc_model_only)->solve(instance, context);
+    const SolveResult arc = make_mip_solver(arc_model_only, mip_warm_start(arc_model_only))->solve(instance, context);
     const nlohmann::json root_lp = arc.stats.details.value("root_lp_bound", nlohmann::json());
     if (root_lp.is_number()) {
       ++compared;
