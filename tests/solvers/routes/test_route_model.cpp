@@ -32,6 +32,15 @@ RouteModel::Shape packing_shape(int targets, int fleet) {
   return shape;
 }
 
+// Least length among packings scoring at least `min_score`.
+RouteModel::Shape shortest_shape(int targets, int fleet, double min_score) {
+  RouteModel::Shape shape = packing_shape(targets, fleet);
+  shape.score_weight = 0.0;
+  shape.length_weight = 1.0;
+  shape.min_score = min_score;
+  return shape;
+}
+
 // Every column priced by the duals has no positive reduced profit, and the dual objective is the
 // LP value: for the score LP, π(r) + μ >= score(r) and Σ π + m μ = value.
 void expect_score_duals_certify(const RouteModel& model, double value) {
@@ -82,11 +91,7 @@ TEST(RouteModel, ColumnsAddedAfterASolveEnterTheNextOne) {
 TEST(RouteModel, DistanceLpDualsCertifyTheShortestMixAtTheScore) {
   // min length with score >= 3: B alone (score 3, length 4). Dual feasibility for the distance LP:
   // σ score(r) − π(r) − μ <= length(r); strong duality: σ·3 − Σ π − m μ = 4.
-  RouteModel::Shape shape = packing_shape(2, 2);
-  shape.score_weight = 0.0;
-  shape.length_weight = 1.0;
-  shape.min_score = 3.0;
-  RouteModel model(shape);
+  RouteModel model(shortest_shape(2, 2, 3.0));
   add_all(model, {{{0}, 2.0, 5.0}, {{1}, 3.0, 4.0}, {{0, 1}, 5.0, 10.0}});
   ASSERT_TRUE(model.solve_lp(Deadline()));
   EXPECT_NEAR(model.lp_cost(), 4.0, 1e-9);
@@ -125,11 +130,7 @@ TEST(RouteModel, ExactPackingMeetsItsGoal) {
   }
   {
     // Least distance with a score of at least 6: {1,2} alone (length 4), not {0,1} + {2} (13).
-    RouteModel::Shape shape = packing_shape(3, 2);
-    shape.score_weight = 0.0;
-    shape.length_weight = 1.0;
-    shape.min_score = 5.5;
-    RouteModel model(shape);
+    RouteModel model(shortest_shape(3, 2, 5.5));
     add_all(model, kFourRoutes);
     const Packing packing = model.pack({}, Deadline());
     EXPECT_EQ(packing.status, PackStatus::optimal);
@@ -141,11 +142,7 @@ TEST(RouteModel, ExactPackingMeetsItsGoal) {
   }
   {
     // A score no packing reaches.
-    RouteModel::Shape shape = packing_shape(3, 2);
-    shape.score_weight = 0.0;
-    shape.length_weight = 1.0;
-    shape.min_score = 100.0;
-    RouteModel model(shape);
+    RouteModel model(shortest_shape(3, 2, 100.0));
     add_all(model, kFourRoutes);
     const Packing packing = model.pack({}, Deadline());
     EXPECT_EQ(packing.status, PackStatus::infeasible);
