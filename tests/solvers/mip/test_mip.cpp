@@ -2,6 +2,7 @@
 // get right on its own (no cuts, coincident targets, broken triangle inequality, deadlines).
 #include <atomic>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "models/random.h"
 #include "solvers/exact_dp/exact_dp_solver.h"
 #include "solvers/mip/mip_solver.h"
+#include "solvers/nn/nn_solver.h"
 #include "solvers/registry.h"
 #include "validation/validator.h"
 #include "tests/solvers/tiny_instance.h"
@@ -263,6 +265,72 @@ TEST(Mip, ReportsDetails) {
   EXPECT_TRUE(route_bound.value("converged", false) || route_bound.value("reached_stop_below", false));
   EXPECT_GE(route_bound["bound"].get<double>() + 1e-6, details["bound"].get<double>());
   EXPECT_EQ(with_routes.stats.bound, result.stats.bound);
+}
+
+TEST(Mip, DetailsHoldOnlyTheDocumentedKeys) {
+  // The keys mip_solver.h and docs/mip.md list; a key written anywhere else fails here.
+  const std::set<std::string> documented = {
+      "step_times_s", "stopped_in", "reachable_targets", "arcs", "conflict_pairs", "warm_start", "route_bound",
+      "route_bound_below_start", "route_enumeration", "route_bound_cap", "distance_route_bound",
+      "distance_bound_enumeration", "route_bound_distance_phase", "distance_enumeration", "bound", "optimal", "gap",
+      "nodes", "cuts", "separation_calls", "rejected_incumbents", "root_lp_bound", "phase", "repaired"};
+  MipParams defaults;
+  MipParams arc_model_only;
+  arc_model_only.route_bound = false;
+  MipParams no_enumeration;
+  no_enumeration.route_enumeration = false;
+  MipParams cold;
+  cold.warm_start = false;
+  MipParams score_only;
+  score_only.distance_phase = false;
+  std::set<std::string> seen;
+  Rng rng(31);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 5 + trial));
+    for (const MipParams& params : {defaults, arc_model_only, no_enumeration, cold, score_only}) {
+      for (const double limit : {0.0, 1e-9}) {
+        const SolveResult result = run(make_mip_solver(params, mip_warm_start(params)), instance, limit);
+        for (const auto& [key, value] : result.stats.details.items()) {
+          EXPECT_TRUE(documented.count(key) == 1) << "undocumented details key " << key;
+          seen.insert(key);
+        }
+      }
+    }
+  }
+  // The runs reach most stages: the keys every finished run writes and those of each stage.
+  for (const char* key : {"step_times_s", "stopped_in", "warm_start", "route_bound", "route_bound_cap",
+                          "distance_route_bound", "phase", "root_lp_bound"}) {
+    EXPECT_TRUE(seen.count(key) == 1) << key;
+  }
+}
+
+TEST(Mip, TheWarmStartHeuristicIsTheOneGivenAtConstruction) {
+  Rng rng(12);
+  Spec spec = random_spec(rng, 9);
+  spec.uavs = 2;
+  const Instance instance = make_instance(spec);
+  const SolveResult oracle = run(make_exact_dp_solver({}), instance);
+  int calls = 0;
+  Seed seen_seed = 0;
+  WarmStartHeuristic given{"oracle", [&](const Instance&, SolveContext& context) {
+                             ++calls;
+                             seen_seed = context.seed;
+                             return oracle.solution;
+                           }};
+  MipParams params;
+  params.warm_start_solver = "mmas-ls";  // the parameter names one; the injected one is run
+  const SolveResult result = run(make_mip_solver(params, given), instance);
+  EXPECT_EQ(calls, 1);
+  EXPECT_NE(seen_seed, SolveContext{}.seed);  // a seed of its own, derived from the run's
+  ASSERT_TRUE(result.stats.optimal);
+  // The better of NN and the given heuristic's solution is the warm start.
+  const bool oracle_wins =
+      is_better(objective(instance, oracle.solution), objective(instance, nearest_neighbour_routes(instance)));
+  EXPECT_EQ(result.stats.details["warm_start"]["source"], oracle_wins ? "oracle" : "nn");
+  // Without one, NN alone.
+  const SolveResult nn_only = run(make_mip_solver(params, WarmStartHeuristic{}), instance);
+  EXPECT_EQ(nn_only.stats.details["warm_start"]["source"], "nn");
+  EXPECT_EQ(objective(instance, nn_only.solution).score, objective(instance, result.solution).score);
 }
 
 TEST(Mip, RejectsBadParameters) {
