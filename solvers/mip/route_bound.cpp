@@ -691,9 +691,8 @@ RoutePrices prices_of(const TopFormulation& f, const ColumnGeneration& run, doub
 }  // namespace
 
 nlohmann::json ScoreBound::to_json() const { return column_generation_json(*this, bound, "reached_stop_below", false); }
-// The key keeps the name recorded in the golden outputs; here it says the stop above was met.
 nlohmann::json DistanceBound::to_json() const {
-  return column_generation_json(*this, bound, "reached_stop_below", true);
+  return column_generation_json(*this, bound, "reached_stop_above", true);
 }
 
 ScoreBound compute_score_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
