@@ -100,7 +100,7 @@ int run_reproduce(ReproduceArgs& args) {
   args.options.bound_time_limit_s = args.bound_time_limit_s;
   args.options.stop_flag = install_interrupt_handler();
   // The shared ant-colony options set the paper's MMAS; extra solvers keep their own defaults.
-  args.options.solver_options = args.parameters.resolve(true, false);
+  args.options.solver_options = args.parameters.resolve({"mmas"});
   if (!args.distances.empty()) args.options.distances = parse_distance_convention(args.distances);
   if (!args.readings.empty()) {
     if (!args.paper_reading.empty() || !args.distances.empty()) {
@@ -167,7 +167,7 @@ int run_compare_command(CompareArgs& args) {
   options.seed = args.run.seed;
   options.time_limit_s = args.run.time_limit_s;
   options.threads = args.run.threads;
-  options.solver_options = args.run.parameters.resolve(true, true);
+  options.solver_options = args.run.parameters.resolve({"mmas", "mmas-ls"});
   options.stop_flag = install_interrupt_handler();
   OutputBatch::check_writable({args.csv_path, args.svg_path});
   check_output_paths({{"--csv", args.csv_path}, {"--svg", args.svg_path}},

@@ -92,17 +92,28 @@ T parse_number(const std::string& text, const std::string& option, T minimum, T 
   }
 }
 
+std::string shown_number(double value) { return shown(value); }
+std::string shown_number(long long value) { return shown(value); }
+
 template <typename T>
-CLI::Option* add_number_option(CLI::App& command, const std::string& name, T& target, const std::string& help,
-                               T minimum, T maximum, bool show_default) {
+CLI::Option* add_number_option_function(CLI::App& command, const std::string& name, std::function<void(T)> store,
+                                        const std::string& help, T minimum, T maximum) {
   // The long name, for messages: "--seed" of "--seed" or "--uavs" of "--uavs,-m".
   const std::string option = name.substr(0, name.find(','));
   CLI::Option* added = command.add_option_function<std::string>(
-      name, [&target, option, minimum, maximum](const std::string& text) {
-        target = parse_number<T>(text, option, minimum, maximum);
+      name, [store = std::move(store), option, minimum, maximum](const std::string& text) {
+        store(parse_number<T>(text, option, minimum, maximum));
       },
       help);
   added->type_name(std::is_floating_point_v<T> ? "FLOAT" : std::is_unsigned_v<T> ? "UINT" : "INT");
+  return added;
+}
+
+template <typename T>
+CLI::Option* add_number_option(CLI::App& command, const std::string& name, T& target, const std::string& help,
+                               T minimum, T maximum, bool show_default) {
+  CLI::Option* added = add_number_option_function<T>(
+      command, name, [&target](T value) { target = value; }, help, minimum, maximum);
   if (show_default) added->default_str(shown(target));
   return added;
 }
@@ -111,6 +122,13 @@ template std::uint64_t parse_number(const std::string&, const std::string&, std:
 template long long parse_number(const std::string&, const std::string&, long long, long long);
 template int parse_number(const std::string&, const std::string&, int, int);
 template double parse_number(const std::string&, const std::string&, double, double);
+
+template CLI::Option* add_number_option_function(CLI::App&, const std::string&, std::function<void(int)>,
+                                                 const std::string&, int, int);
+template CLI::Option* add_number_option_function(CLI::App&, const std::string&, std::function<void(long long)>,
+                                                 const std::string&, long long, long long);
+template CLI::Option* add_number_option_function(CLI::App&, const std::string&, std::function<void(double)>,
+                                                 const std::string&, double, double);
 
 template CLI::Option* add_number_option(CLI::App&, const std::string&, std::uint64_t&, const std::string&,
                                         std::uint64_t, std::uint64_t, bool);

@@ -4,6 +4,7 @@
 // unsigned seed, reads "1e23" into an integer and takes "nan" as a time limit; here each of those is
 // an error (exit 2) that names the option, the value and the accepted range.
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -20,6 +21,25 @@ extern template std::uint64_t parse_number(const std::string&, const std::string
 extern template long long parse_number(const std::string&, const std::string&, long long, long long);
 extern template int parse_number(const std::string&, const std::string&, int, int);
 extern template double parse_number(const std::string&, const std::string&, double, double);
+
+// An option of `command` (or of an option group) that hands parse_number(value) to `store`, which
+// may still refuse it by throwing CLI::ValidationError.
+template <typename T>
+CLI::Option* add_number_option_function(CLI::App& command, const std::string& name, std::function<void(T)> store,
+                                        const std::string& help, T minimum = std::numeric_limits<T>::lowest(),
+                                        T maximum = std::numeric_limits<T>::max());
+
+extern template CLI::Option* add_number_option_function(CLI::App&, const std::string&, std::function<void(int)>,
+                                                        const std::string&, int, int);
+extern template CLI::Option* add_number_option_function(CLI::App&, const std::string&,
+                                                        std::function<void(long long)>, const std::string&, long long,
+                                                        long long);
+extern template CLI::Option* add_number_option_function(CLI::App&, const std::string&, std::function<void(double)>,
+                                                        const std::string&, double, double);
+
+// A number as --help shows defaults ("0.05", "151").
+std::string shown_number(double value);
+std::string shown_number(long long value);
 
 // An option of `command` (or of an option group) that stores parse_number(value) in `target`. With
 // `show_default` the help shows the value `target` holds now.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
+#include <type_traits>
 
 #include "cli/number_option.h"
 #include "instances/generator.h"
@@ -11,8 +13,6 @@ namespace uavcover::cli {
 namespace {
 
 constexpr int kMaxInt = std::numeric_limits<int>::max();
-constexpr double kLowestReal = std::numeric_limits<double>::lowest();
-constexpr double kHighestReal = std::numeric_limits<double>::max();
 
 }  // namespace
 
@@ -72,121 +72,208 @@ void add_run_options(CLI::App& command, SolverArgs& args, bool with_solver_choic
   add_solver_parameter_options(command, args.parameters);
 }
 
-SolverOptions SolverParameterArgs::resolve(bool to_mmas, bool to_mmas_ls) const {
+SolverOptions SolverParameterArgs::resolve(std::initializer_list<std::string_view> solvers) const {
   SolverOptions resolved = options;
-  auto given = [](const CLI::Option* option) { return option != nullptr && option->count() > 0; };
-  if (to_mmas) {
-    if (given(ants_option)) resolved.mmas.ants = ants;
-    if (given(iterations_option)) resolved.mmas.iterations = static_cast<int>(std::min<long long>(iterations, 1 << 30));
-    if (given(rho_option)) resolved.mmas.rho = rho;
-    if (given(alpha_option)) resolved.mmas.alpha = alpha;
-    if (given(beta_option)) resolved.mmas.beta = beta;
-  }
-  if (to_mmas_ls) {
-    if (given(ants_option)) resolved.mmas_ls.ants = ants;
-    if (given(iterations_option)) resolved.mmas_ls.iterations = iterations;
-    if (given(rho_option)) resolved.mmas_ls.rho = rho;
-    if (given(alpha_option)) resolved.mmas_ls.alpha = alpha;
-    if (given(beta_option)) resolved.mmas_ls.beta = beta;
+  for (const SharedFlag& flag : shared) {
+    if (!flag.text) continue;
+    for (const SharedFlagOwner& owner : flag.owners) {
+      if (std::find(solvers.begin(), solvers.end(), owner.solver) != solvers.end()) owner.apply(resolved, *flag.text);
+    }
   }
   return resolved;
 }
 
 namespace {
 
-// A string option whose value is parsed (and checked) by `parse` as soon as it is read.
-template <typename Parse>
-void add_choice(CLI::Option_group& group, const std::string& name, const std::vector<std::string>& choices,
-                const std::string& help, Parse parse) {
-  std::string list;
-  for (const auto& choice : choices) list += (list.empty() ? "" : ", ") + choice;
-  group.add_option_function<std::string>(name, parse, help + " (" + list + ")");
+// A parameter's help on the command line: its help, then its range and what 0 means ("candidate
+// list size (>= 1)"), or its choices.
+template <typename Field>
+std::string option_help(const Field& field) {
+  std::vector<std::string> notes;
+  if (const std::string range = param::range_text(field); !range.empty()) notes.push_back(range);
+  if (field.zero_means != nullptr) notes.push_back(std::string("0: ") + field.zero_means);
+  if (const auto choices = param::choices_of(field); !choices.empty()) notes.push_back(param::join(choices));
+  return std::string(field.help) + (notes.empty() ? "" : " (" + param::join(notes, "; ") + ")");
+}
+
+// The default as --help shows it.
+template <typename Field, typename T>
+std::string default_text(const Field& field, const T& value) {
+  if constexpr (std::is_enum_v<T>) {
+    return param::name_of(field.names, value).value_or("unknown");
+  } else if constexpr (std::is_floating_point_v<T>) {
+    return shown_number(static_cast<double>(value));
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    return value;
+  } else {
+    return shown_number(static_cast<long long>(value));
+  }
+}
+
+// Refuses `value` when the declaration does, with the same message as validate().
+template <typename Field, typename T>
+void check_declared(const Field& field, const T& value) {
+  const std::string problem = param::violation(field, value, param::label(field));
+  if (!problem.empty()) throw CLI::ValidationError(problem);
+}
+
+// The flag of a field only one solver declares: it writes into that solver's parameters and is
+// checked against the declaration as soon as it is read.
+template <typename Params, typename Field>
+void add_parameter_option(CLI::App& group, Params& params, const Field& field) {
+  using T = typename Field::Value;
+  T& target = params.*field.member;
+  const std::string help = option_help(field);
+  if constexpr (std::is_same_v<T, bool>) {
+    // A flag switches a default off ("--no-route-bound") or on ("--cbc-cuts").
+    group.add_flag((target ? "!" : "") + std::string(field.flag), target, help);
+  } else if constexpr (std::is_enum_v<T> || std::is_same_v<T, std::string>) {
+    group
+        .add_option_function<std::string>(
+            field.flag,
+            [&target, field](const std::string& text) {
+              if constexpr (std::is_enum_v<T>) {
+                try {
+                  target = param::parse_name(field.names, text, param::label(field));
+                } catch (const std::invalid_argument& error) {
+                  throw CLI::ValidationError(error.what());
+                }
+              } else {
+                check_declared(field, text);
+                target = text;
+              }
+            },
+            help)
+        ->default_str(default_text(field, target));
+  } else {
+    add_number_option_function<T>(
+        group, field.flag,
+        [&target, field](T value) {
+          check_declared(field, value);
+          target = value;
+        },
+        help)
+        ->default_str(default_text(field, target));
+  }
+}
+
+// A number for `field` from the text of a shared flag: integers saturate at the field's type and
+// declared maximum (mmas caps --iterations at 2^30), and the solver's validate() judges the rest.
+template <typename Field>
+typename Field::Value shared_value(const Field& field, const std::string& text) {
+  using T = typename Field::Value;
+  if constexpr (std::is_floating_point_v<T>) {
+    return parse_number<double>(text, field.flag, std::numeric_limits<double>::lowest(),
+                                std::numeric_limits<double>::max());
+  } else {
+    const long long value = parse_number<long long>(text, field.flag, std::numeric_limits<long long>::lowest(),
+                                                    std::numeric_limits<long long>::max());
+    long long highest = std::numeric_limits<T>::max();
+    if (field.maximum) highest = std::min<long long>(highest, *field.maximum);
+    return static_cast<T>(std::clamp<long long>(value, std::numeric_limits<T>::lowest(), highest));
+  }
+}
+
+// How many solvers declare each flag.
+std::map<std::string, int> flag_owner_counts() {
+  std::map<std::string, int> counts;
+  for_each_parameter_set([&](auto set) {
+    using Params = typename std::decay_t<decltype(SolverOptions{}.*set)>;
+    param::for_each_field<Params>([&](const auto& field) {
+      if (*field.flag != '\0') ++counts[field.flag];
+    });
+  });
+  return counts;
 }
 
 }  // namespace
 
 void add_solver_parameter_options(CLI::App& command, SolverParameterArgs& args) {
-  SolverOptions& options = args.options;
+  const std::map<std::string, int> owners = flag_owner_counts();
   const SolverOptions defaults;
-  auto* colony = command.add_option_group("ant colony (mmas, mmas-ls)");
-  args.ants_option = add_number_option(*colony, "--ants", args.ants,
-                                       "ants per iteration (mmas " + std::to_string(defaults.mmas.ants) +
-                                           ", mmas-ls " + std::to_string(defaults.mmas_ls.ants) + ")");
-  args.iterations_option =
-      add_number_option(*colony, "--iterations", args.iterations,
-                        "iterations (mmas " + std::to_string(defaults.mmas.iterations) + "; mmas-ls: cap, 0 = none)");
-  args.rho_option =
-      add_number_option(*colony, "--rho", args.rho, "evaporation rate in (0, 1) (mmas 0.01, mmas-ls 0.2)");
-  args.alpha_option = add_number_option(*colony, "--alpha", args.alpha, "pheromone exponent (1)");
-  args.beta_option = add_number_option(*colony, "--beta", args.beta, "heuristic exponent (mmas 7, mmas-ls 2)");
 
-  auto* mmas = command.add_option_group("mmas (the paper's choices where it is silent, docs/mmas.md)");
-  add_choice(*mmas, "--pheromone-update", mmas_pheromone_update_names(), "when trails are updated",
-             [&options](const std::string& v) { options.mmas.pheromone_update = parse_mmas_pheromone_update(v); });
-  add_choice(*mmas, "--tau-min-schedule", mmas_tau_min_schedule_names(), "iteration count of Eq. 6",
-             [&options](const std::string& v) { options.mmas.tau_min_schedule = parse_mmas_tau_min_schedule(v); });
-  add_choice(*mmas, "--tau-max-rule", mmas_tau_max_rule_names(), "cost that fixes tau_max",
-             [&options](const std::string& v) { options.mmas.tau_max_rule = parse_mmas_tau_max_rule(v); });
-  add_choice(*mmas, "--trails", mmas_trails_names(), "trails per edge or per arc",
-             [&options](const std::string& v) { options.mmas.trails = parse_mmas_trails(v); });
-  add_choice(*mmas, "--heuristic", mmas_heuristic_names(), "eta of Eq. 1",
-             [&options](const std::string& v) { options.mmas.heuristic = parse_mmas_heuristic(v); });
-  add_choice(*mmas, "--deposit", mmas_deposit_names(), "which ants deposit (Eq. 8's R_k)",
-             [&options](const std::string& v) { options.mmas.deposit = parse_mmas_deposit(v); });
-  add_number_option(*mmas, "--cost-floor", options.mmas.cost_floor, "floor of the cost c, in targets' worth",
-                    kLowestReal, kHighestReal, true);
+  // Shared flags first, in their own group: one option, a help listing each solver's default.
+  std::vector<std::string> shared_solvers;
+  std::map<std::string, std::vector<std::string>> shared_defaults;  // "mmas 151"
+  std::map<std::string, std::vector<std::pair<std::string, std::string>>> shared_ranges;  // solver, range
+  for_each_parameter_set([&](auto set) {
+    using Params = typename std::decay_t<decltype(SolverOptions{}.*set)>;
+    const std::string solver = Params::kParameterSet.solver;
+    param::for_each_field<Params>([&](const auto& field) {
+      using T = typename std::decay_t<decltype(field)>::Value;
+      if (*field.flag == '\0' || owners.at(field.flag) < 2) return;
+      if constexpr (param::is_number_v<T>) {
+        auto found = std::find_if(args.shared.begin(), args.shared.end(),
+                                  [&](const auto& shared) { return shared.flag == field.flag; });
+        if (found == args.shared.end()) {
+          args.shared.push_back({field.flag, {}, std::nullopt});
+          found = std::prev(args.shared.end());
+        }
+        found->owners.push_back({solver, [set, field](SolverOptions& options, const std::string& text) {
+                                   (options.*set).*field.member = shared_value(field, text);
+                                 }});
+        const T value = defaults.*set.*field.member;
+        std::string note = solver + " " + default_text(field, value);
+        if (field.zero_means != nullptr && value == T{}) note += std::string(": ") + field.zero_means;
+        shared_defaults[field.flag].push_back(note);
+        shared_ranges[field.flag].push_back({solver, param::range_text(field)});
+        if (std::find(shared_solvers.begin(), shared_solvers.end(), solver) == shared_solvers.end()) {
+          shared_solvers.push_back(solver);
+        }
+      } else {
+        throw std::logic_error(std::string("only numbers can share a flag: ") + field.flag);
+      }
+    });
+  });
+  if (!args.shared.empty()) {
+    auto* group = command.add_option_group("shared by " + param::join(shared_solvers));
+    for (std::size_t index = 0; index < args.shared.size(); ++index) {
+      const std::string& flag = args.shared[index].flag;
+      // The help of the first declaration; the text is parsed again per solver in resolve().
+      std::string help;
+      bool integral = true;
+      bool wide = false;  // some solver holds it in a long long
+      for_each_parameter_set([&](auto set) {
+        using Params = typename std::decay_t<decltype(SolverOptions{}.*set)>;
+        param::for_each_field<Params>([&](const auto& field) {
+          using T = typename std::decay_t<decltype(field)>::Value;
+          if (flag != field.flag) return;
+          if (help.empty()) help = field.help;
+          integral = integral && std::is_integral_v<T>;
+          wide = wide || std::is_same_v<T, long long>;
+        });
+      });
+      // "(mmas 151, mmas-ls 3; mmas >= 1, mmas-ls >= 0)", one range when the solvers agree.
+      const auto& ranges = shared_ranges[flag];
+      std::vector<std::string> range_notes;
+      for (const auto& [solver, range] : ranges) range_notes.push_back(solver + " " + range);
+      const bool same_range = std::all_of(ranges.begin(), ranges.end(),
+                                          [&](const auto& entry) { return entry.second == ranges.front().second; });
+      help += " (" + param::join(shared_defaults[flag]) + "; " +
+              (same_range ? ranges.front().second : param::join(range_notes)) + ")";
+      const auto store = [&args, index](const std::string& text) { args.shared[index].text = text; };
+      if (integral && wide) {
+        add_number_option_function<long long>(*group, flag, [store](long long value) { store(std::to_string(value)); },
+                                              help);
+      } else if (integral) {
+        add_number_option_function<int>(*group, flag, [store](int value) { store(std::to_string(value)); }, help);
+      } else {
+        add_number_option_function<double>(*group, flag, [store](double value) { store(param::number_text(value)); },
+                                           help);
+      }
+    }
+  }
 
-  auto* ls = command.add_option_group("mmas-ls (docs/mmas-ls.md)");
-  add_number_option(*ls, "--perturbations", options.mmas_ls.perturbations, "ruin-and-recreate steps per iteration", 0,
-                    kMaxInt, true);
-  add_number_option(*ls, "--stall-iterations", options.mmas_ls.stall_iterations,
-                    "stop after this many iterations without improvement (0: automatic)", 0, kMaxInt, true);
-  add_number_option(*ls, "--restart-after", options.mmas_ls.restart_after,
-                    "reset the trails after this many iterations without improvement (0: automatic)", 0, kMaxInt, true);
-  add_number_option(*ls, "--score-exponent", options.mmas_ls.score_exponent, "gamma in eta = score^gamma / d",
-                    kLowestReal, kHighestReal, true);
-  add_number_option(*ls, "--p-best", options.mmas_ls.p_best, "MMAS p_best, fixes tau_min", kLowestReal, kHighestReal,
-                    true);
-  add_number_option(*ls, "--candidates", options.mmas_ls.candidates, "candidate list size", 0, kMaxInt, true);
-  add_number_option(*ls, "--neighbours", options.mmas_ls.neighbours, "neighbours tried by inter-route moves", 0,
-                    kMaxInt, true);
-  add_number_option(*ls, "--ruin-fraction", options.mmas_ls.ruin_fraction, "largest share of targets removed per ruin",
-                    kLowestReal, kHighestReal, true);
-  add_number_option(*ls, "--acceptance", options.mmas_ls.acceptance, "accepted score loss of a search chain",
-                    kLowestReal, kHighestReal, true);
-  add_number_option(*ls, "--pool-interval", options.mmas_ls.pool_interval,
-                    "recombine the route pool after this many iterations without improvement (0: off)", 0, kMaxInt,
-                    true);
-  add_number_option(*ls, "--pool-capacity", options.mmas_ls.pool_capacity, "routes kept in the pool", 0, kMaxInt, true);
-  add_number_option(*ls, "--pool-nodes", options.mmas_ls.pool_nodes, "CBC node limit per recombination", 0, kMaxInt,
-                    true);
-
-  auto* nn = command.add_option_group("nn");
-  add_choice(*nn, "--nn-rule", nn_rule_names(), "how NN picks the next target",
-             [&options](const std::string& v) { options.nn.rule = parse_nn_rule(v); });
-
-  auto* mip = command.add_option_group("mip");
-  mip->add_flag("!--no-connectivity-cuts", options.mip.connectivity_cuts, "no connectivity cuts");
-  mip->add_flag("!--no-incompatibility-cuts", options.mip.incompatibility_cuts, "no incompatibility cuts");
-  mip->add_flag("!--no-distance-phase", options.mip.distance_phase, "skip minimising distance at the optimal score");
-  mip->add_flag("!--no-warm-start", options.mip.warm_start, "no heuristic start");
-  mip->add_flag("!--no-route-bound", options.mip.route_bound, "no column-generation route bound before branch-and-cut");
-  add_number_option(*mip, "--route-bound-share", options.mip.route_bound_share,
-                    "most of the time left the route bound may take", 0.0, 1.0, true);
-  mip->add_flag("!--no-route-enumeration", options.mip.route_enumeration,
-                "no route enumeration when the route bound leaves a gap");
-  mip->add_flag("--cbc-cuts", options.mip.cbc_cuts, "also run CBC's own cut generators");
-  mip->add_option("--warm-start-solver", options.mip.warm_start_solver,
-                  "heuristic seeding CBC besides NN (mmas-ls, mmas, nn)")
-      ->check(CLI::IsMember({"mmas-ls", "mmas", "nn"}))
-      ->capture_default_str();
-  add_number_option(*mip, "--warm-start-iterations", options.mip.warm_start_iterations,
-                    "MMAS iterations of a mmas warm start (0: NN only)", 0, kMaxInt, true);
-  mip->add_flag("--mip-log", options.mip.log, "show CBC's log on stderr");
-
-  auto* dp = command.add_option_group("exact-dp");
-  add_number_option(*dp, "--dp-max-targets", options.exact_dp.max_targets,
-                    "refuse instances with more reachable targets", 0, kMaxInt, true);
+  for_each_parameter_set([&](auto set) {
+    using Params = typename std::decay_t<decltype(SolverOptions{}.*set)>;
+    Params& params = args.options.*set;
+    CLI::App* group = nullptr;
+    param::for_each_field<Params>([&](const auto& field) {
+      if (*field.flag == '\0' || owners.at(field.flag) > 1) return;
+      if (group == nullptr) group = command.add_option_group(Params::kParameterSet.heading);
+      add_parameter_option(*group, params, field);
+    });
+  });
 }
 
 std::vector<NamedPath> instance_inputs(const std::string& spec, const std::string& data_dir) {

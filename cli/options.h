@@ -1,8 +1,12 @@
 #pragma once
 // Command-line options shared by several commands, defined once here (not in main) so every
 // command spells them the same way.
+#include <functional>
+#include <initializer_list>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -38,23 +42,27 @@ void add_instance_argument(CLI::App& command, InstanceArgs& args);
 void add_data_options(CLI::App& command, InstanceArgs& args);
 void add_fleet_options(CLI::App& command, InstanceArgs& args);
 
-// Solver parameters. Each solver's own options write straight into `options`; the ant-colony
-// options both MMAS variants share (--ants --iterations --rho --alpha --beta) are kept apart and
-// applied to the variants a command runs, so each keeps its own defaults when they are not given.
+// Solver parameters, bound from each solver's declaration (solvers/parameters.h). A flag only one
+// solver declares writes straight into `options`; a flag several declare (--ants --iterations --rho
+// --alpha --beta for mmas and mmas-ls) is kept apart and given to the solvers a command runs, so
+// each keeps its own default when the flag is not given.
 struct SolverParameterArgs {
-  SolverOptions options;
-  int ants = 0;
-  long long iterations = 0;
-  double rho = 0.0;
-  double alpha = 0.0;
-  double beta = 0.0;
-  CLI::Option* ants_option = nullptr;
-  CLI::Option* iterations_option = nullptr;
-  CLI::Option* rho_option = nullptr;
-  CLI::Option* alpha_option = nullptr;
-  CLI::Option* beta_option = nullptr;
+  // Gives a shared flag's text to one solver's parameters.
+  struct SharedFlagOwner {
+    std::string solver;
+    std::function<void(SolverOptions&, const std::string&)> apply;
+  };
+  struct SharedFlag {
+    std::string flag;
+    std::vector<SharedFlagOwner> owners;
+    std::optional<std::string> text;  // as given on the command line
+  };
 
-  SolverOptions resolve(bool to_mmas, bool to_mmas_ls) const;
+  SolverOptions options;
+  std::vector<SharedFlag> shared;
+
+  // `options` with the shared flags given applied to `solvers` (registry names).
+  SolverOptions resolve(std::initializer_list<std::string_view> solvers) const;
 };
 
 void add_solver_parameter_options(CLI::App& command, SolverParameterArgs& args);
@@ -68,7 +76,7 @@ struct SolverArgs {
   SolverParameterArgs parameters;
 
   // The parameters, shared ant-colony options applied to the chosen solver.
-  SolverOptions options() const { return parameters.resolve(solver == "mmas", solver == "mmas-ls"); }
+  SolverOptions options() const { return parameters.resolve({solver}); }
 };
 
 void add_run_options(CLI::App& command, SolverArgs& args, bool with_solver_choice = true);

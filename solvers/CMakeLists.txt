@@ -1,6 +1,6 @@
 # One library for every solver; each solver's subfolder adds its own sources.
 uavcover_library(uavcover_solvers
-  SOURCES registry.cpp reachability.cpp
+  SOURCES registry.cpp reachability.cpp parameters.cpp
   DEPENDS uavcover_models nlohmann_json::nlohmann_json Threads::Threads)
 foreach(solver nn mmas mip exact_dp mmas_ls)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}/CMakeLists.txt)

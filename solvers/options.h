@@ -17,4 +17,15 @@ struct SolverOptions {
   MmasLsParams mmas_ls;
 };
 
+// Each solver's parameters, as a member of SolverOptions, in the order the CLI's --help lists them.
+// A new solver's parameter struct is added here once.
+template <typename Visit>
+void for_each_parameter_set(Visit&& visit) {
+  visit(&SolverOptions::mmas);
+  visit(&SolverOptions::mmas_ls);
+  visit(&SolverOptions::nn);
+  visit(&SolverOptions::mip);
+  visit(&SolverOptions::exact_dp);
+}
+
 }  // namespace uavcover

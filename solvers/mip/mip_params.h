@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "solvers/parameters.h"
+
 namespace uavcover {
 
 struct MipParams {
@@ -28,6 +30,51 @@ struct MipParams {
   std::string warm_start_solver = "mmas-ls";
   int warm_start_iterations = 100;  // MMAS iterations when warm_start_solver is "mmas" (0: NN only)
   bool log = false;            // CBC's own log on stderr
+
+  // The heuristics warm_start_solver may name.
+  static constexpr const char* kWarmStartSolvers[] = {"mmas-ls", "mmas", "nn"};
+  // The largest warm_start_iterations: MMAS counts its iterations in an int (MmasParams).
+  static constexpr int kMaxWarmStartIterations = 1 << 30;
+
+  static constexpr param::SetInfo kParameterSet{"mip", "mip", param::Naming::key};
+  static auto parameters() {
+    using P = MipParams;
+    return std::tuple{
+        param::declare("connectivity_cuts", &P::connectivity_cuts)
+            .with_flag("--no-connectivity-cuts")
+            .with_help("no connectivity cuts"),
+        param::declare("incompatibility_cuts", &P::incompatibility_cuts)
+            .with_flag("--no-incompatibility-cuts")
+            .with_help("no incompatibility cuts"),
+        param::declare("distance_phase", &P::distance_phase)
+            .with_flag("--no-distance-phase")
+            .with_help("skip minimising distance at the optimal score"),
+        param::declare("warm_start", &P::warm_start).with_flag("--no-warm-start").with_help("no heuristic start"),
+        param::declare("route_bound", &P::route_bound)
+            .with_flag("--no-route-bound")
+            .with_help("no column-generation route bound before branch-and-cut"),
+        param::declare("route_bound_share", &P::route_bound_share)
+            .with_flag("--route-bound-share")
+            .with_help("most of the time left the route bound may take")
+            .above(0.0)
+            .at_most(1.0),
+        param::declare("route_enumeration", &P::route_enumeration)
+            .with_flag("--no-route-enumeration")
+            .with_help("no route enumeration when the route bound leaves a gap"),
+        param::declare("cbc_cuts", &P::cbc_cuts).with_flag("--cbc-cuts").with_help("also run CBC's own cut generators"),
+        param::declare("warm_start_solver", &P::warm_start_solver)
+            .with_flag("--warm-start-solver")
+            .with_help("heuristic seeding CBC besides NN")
+            .one_of(kWarmStartSolvers),
+        param::declare("warm_start_iterations", &P::warm_start_iterations)
+            .with_flag("--warm-start-iterations")
+            .with_help("MMAS iterations of a mmas warm start")
+            .at_least(0)
+            .at_most(kMaxWarmStartIterations)
+            .zero_meaning("NN only"),
+        param::declare("log", &P::log).with_flag("--mip-log").with_help("show CBC's log on stderr"),
+    };
+  }
 
   nlohmann::json to_json() const;
   // Throws std::invalid_argument naming the parameter.

@@ -5,7 +5,11 @@
 #include <string_view>
 #include <vector>
 
+#include <array>
+
 #include <nlohmann/json.hpp>
+
+#include "solvers/parameters.h"
 
 namespace uavcover {
 
@@ -51,6 +55,34 @@ enum class MmasHeuristic {
   distance,            // "distance": 1 / d_ij whatever the scores
 };
 
+// The names of each choice, as written on the command line and in JSON.
+inline constexpr std::array<param::EnumName<MmasPheromoneUpdate>, 2> kMmasPheromoneUpdateNames{{
+    {MmasPheromoneUpdate::iteration_best, "iteration-best"},
+    {MmasPheromoneUpdate::every_ant, "every-ant"},
+}};
+inline constexpr std::array<param::EnumName<MmasTauMinSchedule>, 3> kMmasTauMinScheduleNames{{
+    {MmasTauMinSchedule::total, "total"},
+    {MmasTauMinSchedule::current, "current"},
+    {MmasTauMinSchedule::updates, "updates"},
+}};
+inline constexpr std::array<param::EnumName<MmasTauMaxRule>, 2> kMmasTauMaxRuleNames{{
+    {MmasTauMaxRule::initial, "initial"},
+    {MmasTauMaxRule::best, "best"},
+}};
+inline constexpr std::array<param::EnumName<MmasTrails>, 2> kMmasTrailsNames{{
+    {MmasTrails::symmetric, "symmetric"},
+    {MmasTrails::directed, "directed"},
+}};
+inline constexpr std::array<param::EnumName<MmasHeuristic>, 2> kMmasHeuristicNames{{
+    {MmasHeuristic::score_per_distance, "score-per-distance"},
+    {MmasHeuristic::distance, "distance"},
+}};
+inline constexpr std::array<param::EnumName<MmasDeposit>, 3> kMmasDepositNames{{
+    {MmasDeposit::iteration_best, "iteration-best"},
+    {MmasDeposit::own_route, "own-route"},
+    {MmasDeposit::all_ants, "all-ants"},
+}};
+
 struct MmasParams {
   int ants = 151;         // --ants
   int iterations = 1000;  // --iterations
@@ -67,6 +99,56 @@ struct MmasParams {
   // covered, which would make 1/c and tau_max infinite. c is raised to at least
   // cost_floor / score_all, i.e. cost_floor targets' worth of cost; in (0, 1].
   double cost_floor = 0.5;
+
+  // The most iterations: the iteration counter is an int. A larger shared --iterations saturates
+  // here, so "--iterations 1e12 --time-limit 60" means "until the time limit".
+  static constexpr int kMaxIterations = 1 << 30;
+
+  static constexpr param::SetInfo kParameterSet{
+      "mmas", "mmas (the paper's choices where it is silent, docs/mmas.md)", param::Naming::flag};
+  static auto parameters() {
+    using P = MmasParams;
+    return std::tuple{
+        param::declare("ants", &P::ants).with_flag("--ants").with_help("ants per iteration").at_least(1),
+        param::declare("iterations", &P::iterations)
+            .with_flag("--iterations")
+            .with_help("iterations")
+            .at_least(1)
+            .at_most(kMaxIterations),
+        param::declare("rho", &P::rho).with_flag("--rho").with_help("evaporation rate").above(0.0).below(1.0),
+        param::declare("alpha", &P::alpha).with_flag("--alpha").with_help("pheromone exponent").at_least(0.0),
+        param::declare("beta", &P::beta).with_flag("--beta").with_help("heuristic exponent").at_least(0.0),
+        param::declare("pheromone_update", &P::pheromone_update)
+            .with_flag("--pheromone-update")
+            .with_help("when trails are updated")
+            .named(kMmasPheromoneUpdateNames),
+        param::declare("tau_min_schedule", &P::tau_min_schedule)
+            .with_flag("--tau-min-schedule")
+            .with_help("iteration count of Eq. 6")
+            .named(kMmasTauMinScheduleNames),
+        param::declare("tau_max_rule", &P::tau_max_rule)
+            .with_flag("--tau-max-rule")
+            .with_help("cost that fixes tau_max")
+            .named(kMmasTauMaxRuleNames),
+        param::declare("trails", &P::trails)
+            .with_flag("--trails")
+            .with_help("trails per edge or per arc")
+            .named(kMmasTrailsNames),
+        param::declare("heuristic", &P::heuristic)
+            .with_flag("--heuristic")
+            .with_help("eta of Eq. 1")
+            .named(kMmasHeuristicNames),
+        param::declare("deposit", &P::deposit)
+            .with_flag("--deposit")
+            .with_help("which ants deposit (Eq. 8's R_k)")
+            .named(kMmasDepositNames),
+        param::declare("cost_floor", &P::cost_floor)
+            .with_flag("--cost-floor")
+            .with_help("floor of the cost c, in targets' worth")
+            .above(0.0)
+            .at_most(1.0),
+    };
+  }
 
   nlohmann::json to_json() const;
   // Throws std::invalid_argument with a message naming the parameter as the CLI spells it.

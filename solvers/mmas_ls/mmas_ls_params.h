@@ -3,6 +3,8 @@
 // local search chains (ruin and recreate) around good solutions (see docs/mmas-ls.md).
 #include <nlohmann/json.hpp>
 
+#include "solvers/parameters.h"
+
 namespace uavcover {
 
 struct MmasLsParams {
@@ -25,6 +27,77 @@ struct MmasLsParams {
   int pool_interval = 50;
   int pool_capacity = 3000;     // routes kept in the pool (the oldest half is dropped beyond)
   int pool_nodes = 200;         // CBC node limit per recombination
+
+  static constexpr param::SetInfo kParameterSet{"mmas-ls", "mmas-ls (docs/mmas-ls.md)", param::Naming::key};
+  static auto parameters() {
+    using P = MmasLsParams;
+    return std::tuple{
+        // The colony's flags are shared with mmas (each solver keeps its own default).
+        param::declare("ants", &P::ants).with_flag("--ants").with_help("ants per iteration").at_least(0),
+        param::declare("iterations", &P::iterations)
+            .with_flag("--iterations")
+            .with_help("cap on iterations")
+            .at_least(0)
+            .zero_meaning("no cap"),
+        param::declare("rho", &P::rho).with_flag("--rho").with_help("evaporation rate").above(0.0).at_most(1.0),
+        param::declare("alpha", &P::alpha).with_flag("--alpha").with_help("pheromone exponent").at_least(0.0),
+        param::declare("beta", &P::beta).with_flag("--beta").with_help("heuristic exponent").at_least(0.0),
+        param::declare("perturbations", &P::perturbations)
+            .with_flag("--perturbations")
+            .with_help("ruin-and-recreate steps per iteration")
+            .at_least(0),
+        param::declare("stall_iterations", &P::stall_iterations)
+            .with_flag("--stall-iterations")
+            .with_help("stop after this many iterations without improvement")
+            .at_least(0)
+            .zero_meaning("automatic"),
+        param::declare("restart_after", &P::restart_after)
+            .with_flag("--restart-after")
+            .with_help("reset the trails after this many iterations without improvement")
+            .at_least(0)
+            .zero_meaning("automatic"),
+        param::declare("score_exponent", &P::score_exponent)
+            .with_flag("--score-exponent")
+            .with_help("gamma in eta = score^gamma / d")
+            .at_least(0.0),
+        param::declare("p_best", &P::p_best)
+            .with_flag("--p-best")
+            .with_help("MMAS p_best, fixes tau_min")
+            .above(0.0)
+            .below(1.0),
+        param::declare("candidates", &P::candidates)
+            .with_flag("--candidates")
+            .with_help("candidate list size")
+            .at_least(1),
+        param::declare("neighbours", &P::neighbours)
+            .with_flag("--neighbours")
+            .with_help("neighbours tried by inter-route moves")
+            .at_least(1),
+        param::declare("ruin_fraction", &P::ruin_fraction)
+            .with_flag("--ruin-fraction")
+            .with_help("largest share of targets removed per ruin")
+            .above(0.0)
+            .at_most(1.0),
+        param::declare("acceptance", &P::acceptance)
+            .with_flag("--acceptance")
+            .with_help("accepted score loss of a search chain")
+            .at_least(0.0)
+            .below(1.0),
+        param::declare("pool_interval", &P::pool_interval)
+            .with_flag("--pool-interval")
+            .with_help("recombine the route pool after this many iterations without improvement")
+            .at_least(0)
+            .zero_meaning("off"),
+        param::declare("pool_capacity", &P::pool_capacity)
+            .with_flag("--pool-capacity")
+            .with_help("routes kept in the pool")
+            .at_least(2),
+        param::declare("pool_nodes", &P::pool_nodes)
+            .with_flag("--pool-nodes")
+            .with_help("CBC node limit per recombination")
+            .at_least(1),
+    };
+  }
 
   nlohmann::json to_json() const;
   // Throws std::invalid_argument with a message naming the parameter.

@@ -6,18 +6,9 @@
 
 namespace uavcover {
 
-std::string to_string(NnRule rule) {
-  return rule == NnRule::nearest_then_home ? "nearest-then-home" : "nearest-reachable";
-}
-
-NnRule parse_nn_rule(std::string_view text) {
-  if (text == "nearest-reachable") return NnRule::nearest_reachable;
-  if (text == "nearest-then-home") return NnRule::nearest_then_home;
-  throw std::invalid_argument("--nn-rule must be one of nearest-reachable, nearest-then-home; got '" +
-                              std::string(text) + "'");
-}
-
-std::vector<std::string> nn_rule_names() { return {"nearest-reachable", "nearest-then-home"}; }
+std::string to_string(NnRule rule) { return param::choice_name(&NnParams::rule, rule); }
+NnRule parse_nn_rule(std::string_view text) { return param::parse_choice(&NnParams::rule, text); }
+std::vector<std::string> nn_rule_names() { return param::choice_names(&NnParams::rule); }
 
 Solution nearest_neighbour_routes(const Instance& instance, NnRule rule) {
   const bool literal = rule == NnRule::nearest_then_home;

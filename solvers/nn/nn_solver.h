@@ -1,10 +1,12 @@
 #pragma once
 // The paper's Nearest-Neighbour heuristic (Karakaya 2014, Sec. 3).
+#include <array>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "solvers/parameters.h"
 #include "solvers/solver.h"
 
 namespace uavcover {
@@ -24,10 +26,26 @@ std::string to_string(NnRule rule);
 NnRule parse_nn_rule(std::string_view text);
 std::vector<std::string> nn_rule_names();
 
+inline constexpr std::array<param::EnumName<NnRule>, 2> kNnRuleNames{{
+    {NnRule::nearest_reachable, "nearest-reachable"},
+    {NnRule::nearest_then_home, "nearest-then-home"},
+}};
+
 struct NnParams {
-  NnRule rule = NnRule::nearest_reachable;  // --nn-rule
-  nlohmann::json to_json() const { return {{"rule", to_string(rule)}}; }
-  void validate() const {}
+  NnRule rule = NnRule::nearest_reachable;
+
+  static constexpr param::SetInfo kParameterSet{"nn", "nn", param::Naming::flag};
+  static auto parameters() {
+    return std::tuple{
+        param::declare("rule", &NnParams::rule)
+            .with_flag("--nn-rule")
+            .with_help("how NN picks the next target")
+            .named(kNnRuleNames),
+    };
+  }
+
+  nlohmann::json to_json() const { return param::to_json(*this); }
+  void validate() const { param::validate_fields(*this); }
 };
 
 // Each UAV in turn leaves the start depot and always flies to the nearest unvisited target from

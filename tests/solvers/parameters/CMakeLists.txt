@@ -1,0 +1,1 @@
+uavcover_add_test(test_parameters SOURCES test_parameters.cpp DEPENDS uavcover_solvers LABELS solvers)
