@@ -158,7 +158,8 @@ void add_parameter_option(CLI::App& group, Params& params, const Field& field) {
 }
 
 // A number for `field` from the text of a shared flag: integers saturate at the field's type and
-// declared maximum (mmas caps --iterations at 2^30), and the solver's validate() judges the rest.
+// its declared cap (mmas takes --iterations above 2^30 as 2^30); the solver's validate() judges
+// the rest.
 template <typename Field>
 typename Field::Value shared_value(const Field& field, const std::string& text) {
   using T = typename Field::Value;
@@ -169,7 +170,7 @@ typename Field::Value shared_value(const Field& field, const std::string& text) 
     const long long value = parse_number<long long>(text, field.flag, std::numeric_limits<long long>::lowest(),
                                                     std::numeric_limits<long long>::max());
     long long highest = std::numeric_limits<T>::max();
-    if (field.maximum) highest = std::min<long long>(highest, *field.maximum);
+    if (field.shared_cap) highest = std::min<long long>(highest, *field.shared_cap);
     return static_cast<T>(std::clamp<long long>(value, std::numeric_limits<T>::lowest(), highest));
   }
 }

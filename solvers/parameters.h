@@ -54,6 +54,7 @@ struct Field {
   bool minimum_open = false;
   bool maximum_open = false;
   const char* zero_means = nullptr;            // what 0 stands for ("none", "automatic")
+  std::optional<Limit> shared_cap{};           // a larger value of a shared flag is taken as this
   std::span<const EnumName<T>> names{};        // an enum's names
   std::span<const char* const> choices{};       // a string's accepted values
 
@@ -69,6 +70,7 @@ struct Field {
       f.maximum = v;
       f.maximum_open = true;
     }); }
+  constexpr Field capped_when_shared_at(Limit v) const { return copy([&](Field& f) { f.shared_cap = v; }); }
   constexpr Field zero_meaning(const char* text) const { return copy([&](Field& f) { f.zero_means = text; }); }
   constexpr Field named(std::span<const EnumName<T>> table) const { return copy([&](Field& f) { f.names = table; }); }
   constexpr Field one_of(std::span<const char* const> values) const {

@@ -33,8 +33,6 @@ struct MipParams {
 
   // The heuristics warm_start_solver may name.
   static constexpr const char* kWarmStartSolvers[] = {"mmas-ls", "mmas", "nn"};
-  // The largest warm_start_iterations: MMAS counts its iterations in an int (MmasParams).
-  static constexpr int kMaxWarmStartIterations = 1 << 30;
 
   static constexpr param::SetInfo kParameterSet{"mip", "mip", param::Naming::key};
   static auto parameters() {
@@ -70,7 +68,6 @@ struct MipParams {
             .with_flag("--warm-start-iterations")
             .with_help("MMAS iterations of a mmas warm start")
             .at_least(0)
-            .at_most(kMaxWarmStartIterations)
             .zero_meaning("NN only"),
         param::declare("log", &P::log).with_flag("--mip-log").with_help("show CBC's log on stderr"),
     };

@@ -100,9 +100,9 @@ struct MmasParams {
   // cost_floor / score_all, i.e. cost_floor targets' worth of cost; in (0, 1].
   double cost_floor = 0.5;
 
-  // The most iterations: the iteration counter is an int. A larger shared --iterations saturates
-  // here, so "--iterations 1e12 --time-limit 60" means "until the time limit".
-  static constexpr int kMaxIterations = 1 << 30;
+  // A larger --iterations (shared with mmas-ls, whose count is a long long) is taken as this, so
+  // "--iterations 1e12 --time-limit 60" means "until the time limit" for both.
+  static constexpr int kSharedIterationsCap = 1 << 30;
 
   static constexpr param::SetInfo kParameterSet{
       "mmas", "mmas (the paper's choices where it is silent, docs/mmas.md)", param::Naming::flag};
@@ -114,7 +114,7 @@ struct MmasParams {
             .with_flag("--iterations")
             .with_help("iterations")
             .at_least(1)
-            .at_most(kMaxIterations),
+            .capped_when_shared_at(kSharedIterationsCap),
         param::declare("rho", &P::rho).with_flag("--rho").with_help("evaporation rate").above(0.0).below(1.0),
         param::declare("alpha", &P::alpha).with_flag("--alpha").with_help("pheromone exponent").at_least(0.0),
         param::declare("beta", &P::beta).with_flag("--beta").with_help("heuristic exponent").at_least(0.0),
