@@ -32,11 +32,12 @@ struct MmasLsParams {
   static auto parameters() {
     using P = MmasLsParams;
     return std::tuple{
-        // The colony's flags are shared with mmas (each solver keeps its own default).
+        // The colony's flags are shared with mmas (each solver keeps its own default); a shared flag
+        // shows the help of its first declaration, so the helps match.
         param::declare("ants", &P::ants).with_flag("--ants").with_help("ants per iteration").at_least(0),
         param::declare("iterations", &P::iterations)
             .with_flag("--iterations")
-            .with_help("cap on iterations")
+            .with_help("iterations")
             .at_least(0)
             .zero_meaning("no cap"),
         param::declare("rho", &P::rho).with_flag("--rho").with_help("evaporation rate").above(0.0).at_most(1.0),

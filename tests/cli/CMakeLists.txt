@@ -7,3 +7,7 @@ add_dependencies(test_cli_outputs uavcover)
 uavcover_add_test(test_cli_solvers SOURCES test_cli_solvers.cpp cli_runner.h DEPENDS uavcover_validation
   TIMEOUT 300)
 add_dependencies(test_cli_solvers uavcover)
+# Solver flags generated from the parameter declarations.
+uavcover_add_test(test_cli_parameters SOURCES test_cli_parameters.cpp cli_runner.h DEPENDS uavcover_solvers
+  TIMEOUT 300)
+add_dependencies(test_cli_parameters uavcover)
