@@ -15,6 +15,8 @@
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 #include "solvers/mmas_ls/route_pool.h"
+#include "solvers/mmas_ls/ruin_recreate.h"
+#include "solvers/routes/plan.h"
 
 namespace uavcover {
 namespace {
@@ -45,7 +47,7 @@ struct Setup {
 };
 
 // One iterated-local-search step, as a chain takes it in a run.
-void ruin_recreate_and_search(const Setup& setup, mmas_ls::Plan& plan, Rng& rng) {
+void ruin_recreate_and_search(const Setup& setup, routes::Plan& plan, Rng& rng) {
   mmas_ls::ruin(plan, setup.params.ruin_fraction, rng);
   mmas_ls::recreate_randomly(plan, rng);
   setup.search.run(plan);
@@ -59,7 +61,7 @@ void BM_LocalSearchFromAnt(benchmark::State& state, const std::string& spec) {
   double score = 0.0;
   for (auto _ : state) {
     Rng rng = Rng::derive(1, 0, index++);
-    mmas_ls::Plan plan = colony.construct(rng);
+    routes::Plan plan = colony.construct(rng);
     search.run(plan);
     score += static_cast<double>(plan.score());
     benchmark::DoNotOptimize(plan);
@@ -72,13 +74,13 @@ void BM_RuinAndRecreate(benchmark::State& state, const std::string& spec) {
   const mmas_ls::Colony& colony = setup.colony;
   const mmas_ls::LocalSearch& search = setup.search;
   Rng start_rng(7);
-  mmas_ls::Plan start = colony.construct(start_rng);
+  routes::Plan start = colony.construct(start_rng);
   search.run(start);
   std::uint64_t index = 0;
   double score = 0.0;
   for (auto _ : state) {
     Rng rng = Rng::derive(2, 0, index++);
-    mmas_ls::Plan plan = start;
+    routes::Plan plan = start;
     ruin_recreate_and_search(setup, plan, rng);
     score += static_cast<double>(plan.score());
     benchmark::DoNotOptimize(plan);
@@ -92,11 +94,11 @@ void BM_Recombination(benchmark::State& state, const std::string& spec) {
   const mmas_ls::Colony& colony = setup.colony;
   const mmas_ls::LocalSearch& search = setup.search;
   mmas_ls::RoutePool pool(static_cast<std::size_t>(state.range(0)));
-  mmas_ls::Plan best(setup.instance);
+  routes::Plan best(setup.instance);
   // Fill the pool as a run does: local optima of ants and of ruin-and-recreate steps from them.
   for (std::uint64_t k = 0; pool.size() < static_cast<std::size_t>(state.range(0)) * 9 / 10 && k < 20000; ++k) {
     Rng rng = Rng::derive(3, 0, k);
-    mmas_ls::Plan plan = colony.construct(rng);
+    routes::Plan plan = colony.construct(rng);
     search.run(plan);
     for (int step = 0; step < 4; ++step) {
       pool.add(plan);

@@ -1,7 +1,9 @@
-# One library for every solver; each solver's subfolder adds its own sources.
+# The route core (its own library, solvers/routes/), then one library for every solver; each
+# solver's subfolder adds its own sources.
+add_subdirectory(routes)
 uavcover_library(uavcover_solvers
   SOURCES registry.cpp reachability.cpp
-  DEPENDS uavcover_models nlohmann_json::nlohmann_json Threads::Threads)
+  DEPENDS uavcover_models uavcover_routes nlohmann_json::nlohmann_json Threads::Threads)
 foreach(solver nn mmas mip exact_dp mmas_ls)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${solver}/CMakeLists.txt)
     add_subdirectory(${solver})

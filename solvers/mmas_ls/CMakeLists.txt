@@ -1,8 +1,21 @@
 target_sources(uavcover_solvers PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mmas_ls_params.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/plan.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/operators.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/neighbours.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/drop_and_fill.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/ejection_insert.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/exchange.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/insert.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/insert_and_shorten.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/operator.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/or_opt.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/relocate.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/replace.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/two_opt.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/operators/two_opt_star.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/route_shortening.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/local_search.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/score_sweeps.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/ruin_recreate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/colony.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/route_pool.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mmas_ls_solver.cpp)

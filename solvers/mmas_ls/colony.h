@@ -11,9 +11,11 @@
 #include "models/random.h"
 #include "solvers/deadline.h"
 #include "solvers/mmas_ls/mmas_ls_params.h"
-#include "solvers/mmas_ls/plan.h"
+#include "solvers/routes/plan.h"
 
 namespace uavcover::mmas_ls {
+
+using routes::Plan;
 
 class Colony {
  public:

@@ -1,67 +1,83 @@
 #include "solvers/mmas_ls/local_search.h"
 
-#include <algorithm>
-#include <cmath>
-#include <initializer_list>
+#include <utility>
+#include <vector>
 
 #include "solvers/flat_index.h"
 
 namespace uavcover::mmas_ls {
 
-namespace {
-// Insert-and-shorten tries targets that overflow a route by at most this share of its length:
-// 2-opt / Or-opt rarely win back more.
-constexpr double kNearMissOverflow = 0.05;
-}  // namespace
+const char* name(Neighbourhood neighbourhood) {
+  switch (neighbourhood) {
+    case Neighbourhood::two_opt: return TwoOpt(true).name();
+    case Neighbourhood::or_opt: return OrOpt(true).name();
+    case Neighbourhood::relocate: return Relocate{}.name();
+    case Neighbourhood::exchange: return Exchange{}.name();
+    case Neighbourhood::two_opt_star: return TwoOptStar{}.name();
+    case Neighbourhood::insert: return Insert{}.name();
+    case Neighbourhood::replace: return Replace{}.name();
+    case Neighbourhood::ejection_insert: return EjectionInsert{}.name();
+    case Neighbourhood::drop_and_fill: return DropAndFill{}.name();
+    case Neighbourhood::insert_and_shorten: return InsertAndShorten(true, nullptr).name();
+  }
+  return "?";
+}
 
 LocalSearch::LocalSearch(const Instance& instance, int neighbours, const Deadline* deadline)
     : neighbours_(nearest_targets(instance, neighbours)),
-      two_opt_(symmetric_distances(instance)),
-      or_opt_(symmetric_distances(instance)),
-      relocate_(&neighbours_),
-      exchange_(&neighbours_),
-      insert_and_shorten_(symmetric_distances(instance), kNearMissOverflow),
-      deadline_(deadline) {
-  for (LocalSearchOperator* op : std::initializer_list<LocalSearchOperator*>{
-           &two_opt_, &or_opt_, &relocate_, &exchange_, &two_opt_star_, &insert_, &replace_, &ejection_insert_,
-           &drop_and_fill_, &insert_and_shorten_}) {
-    op->stop_at(deadline);
-  }
-}
+      deadline_(deadline),
+      route_shortening_(symmetric_distances(instance), deadline),
+      insert_and_shorten_(symmetric_distances(instance), deadline) {}
 
-std::vector<const LocalSearchOperator*> LocalSearch::operators() const {
-  return {&two_opt_, &or_opt_,  &relocate_,        &exchange_,      &two_opt_star_,
-          &insert_,  &replace_, &ejection_insert_, &drop_and_fill_, &insert_and_shorten_};
+bool LocalSearch::improve(Plan& plan, Neighbourhood neighbourhood) const {
+  bool changed = false;
+  switch (neighbourhood) {
+    case Neighbourhood::two_opt:
+      for (int r = 0; r < plan.num_routes(); ++r) changed |= route_shortening_.two_opt(plan, r);
+      return changed;
+    case Neighbourhood::or_opt:
+      for (int r = 0; r < plan.num_routes(); ++r) changed |= route_shortening_.or_opt(plan, r);
+      return changed;
+    case Neighbourhood::relocate: return relocate_sweep(plan);
+    case Neighbourhood::exchange: return exchange_sweep(plan);
+    case Neighbourhood::two_opt_star: return two_opt_star_sweep(plan);
+    case Neighbourhood::insert: return insert_sweep(plan);
+    case Neighbourhood::replace: return replace_sweep(plan);
+    case Neighbourhood::ejection_insert: return ejection_insert_sweep(plan);
+    case Neighbourhood::drop_and_fill: return drop_and_fill_sweep(plan);
+    case Neighbourhood::insert_and_shorten: return insert_and_shorten_sweep(plan);
+  }
+  return false;
 }
 
 bool LocalSearch::shorten(Plan& plan) const {
   // Routes (and pairs of routes) that were at a local optimum at some version stay there until
-  // they change: remember the versions and skip them.
+  // they change: remember the versions and skip them. Relocate and exchange are not skipped: their
+  // moves are O(1) to evaluate, about what checking the stamps of a target's neighbours would cost.
   const int routes = plan.num_routes();
-  std::vector<unsigned long long> intra_done(static_cast<std::size_t>(routes), ~0ULL);
-  std::vector<unsigned long long> pair_done(flat_size(routes, routes), ~0ULL);
-  const auto pair_key = [&](int ra, int rb) { return plan.version(ra) * 1000003ULL + plan.version(rb); };
+  constexpr auto kNever = ~0ULL;
+  std::vector<unsigned long long> intra_done(static_cast<std::size_t>(routes), kNever);
+  std::vector<std::pair<unsigned long long, unsigned long long>> pair_done(flat_size(routes, routes),
+                                                                            {kNever, kNever});
   bool changed = false;
   while (true) {
     if (out_of_time()) return changed;
     bool round = false;
     for (int r = 0; r < routes; ++r) {
       if (intra_done[static_cast<std::size_t>(r)] == plan.version(r)) continue;
-      bool route_changed = false;
-      while (two_opt_.improve_route(plan, r) | or_opt_.improve_route(plan, r)) route_changed = true;
-      round |= route_changed;
+      round |= route_shortening_.shorten(plan, r);
       intra_done[static_cast<std::size_t>(r)] = plan.version(r);
     }
     if (routes > 1) {
-      round |= relocate_.improve(plan);
-      round |= exchange_.improve(plan);
+      round |= relocate_sweep(plan);
+      round |= exchange_sweep(plan);
       for (int ra = 0; ra < routes; ++ra) {
         if (out_of_time()) return changed;
         for (int rb = ra + 1; rb < routes; ++rb) {
           auto& done = pair_done[flat_index(ra, rb, routes)];
-          if (done == pair_key(ra, rb)) continue;
-          round |= two_opt_star_.improve_pair(plan, ra, rb);
-          done = pair_key(ra, rb);
+          if (done == std::pair{plan.version(ra), plan.version(rb)}) continue;
+          round |= two_opt_star_pair(plan, ra, rb);
+          done = {plan.version(ra), plan.version(rb)};
         }
       }
     }
@@ -74,115 +90,117 @@ void LocalSearch::run(Plan& plan) const {
   while (true) {
     shorten(plan);
     if (plan.unrouted().empty() || out_of_time()) return;
-    if (insert_.improve(plan)) continue;
-    if (ejection_insert_.improve(plan)) continue;
-    if (replace_.improve(plan)) continue;
-    if (drop_and_fill_.improve(plan)) continue;
-    if (insert_and_shorten_.improve(plan)) continue;
+    if (insert_sweep(plan)) continue;
+    if (ejection_insert_sweep(plan)) continue;
+    if (replace_sweep(plan)) continue;
+    if (drop_and_fill_sweep(plan)) continue;
+    if (insert_and_shorten_sweep(plan)) continue;
     return;
   }
 }
 
-namespace {
-// Taking targets out of a route lengthens it when the matrix breaks the triangle inequality; a
-// route that no longer fits is emptied (never happens on metric instances).
-void drop_overlong_routes(Plan& plan) {
-  for (int r = 0; r < plan.num_routes(); ++r) {
-    if (!plan.fits(plan.length(r))) plan.clear_route(r);
-  }
-}
-}  // namespace
-
-void ruin(Plan& plan, double max_fraction, Rng& rng) {
-  const int served = plan.covered();
-  if (served == 0) return;
-  const int most = std::max(1, static_cast<int>(std::lround(max_fraction * served)));
-  const int count = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(most)));
-  std::vector<NodeIndex> routed;
-  routed.reserve(static_cast<std::size_t>(served));
-  for (int r = 0; r < plan.num_routes(); ++r) {
-    routed.insert(routed.end(), plan.route(r).begin(), plan.route(r).end());
-  }
-  std::sort(routed.begin(), routed.end());  // independent of the route order
-  const NodeIndex centre = routed[rng.below(routed.size())];
-  switch (rng.below(4)) {
-    case 0: {  // one whole route
-      plan.clear_route(plan.route_of(centre));
-      return;
-    }
-    case 1: {  // a string of consecutive targets around the centre
-      const int r = plan.route_of(centre);
-      const int length = std::min(count, plan.route_size(r));
-      const int latest_start = std::min(plan.position_of(centre), plan.route_size(r) - length);
-      const int earliest_start = std::max(0, plan.position_of(centre) - length + 1);
-      const int first =
-          earliest_start +
-          static_cast<int>(rng.below(static_cast<std::uint64_t>(latest_start - earliest_start + 1)));
-      for (int k = 0; k < length; ++k) plan.erase(r, first);
-      drop_overlong_routes(plan);
-      return;
-    }
-    case 2: {  // random targets anywhere
-      for (std::size_t k = routed.size(); k > 1; --k) std::swap(routed[k - 1], routed[rng.below(k)]);
-      break;
-    }
-    default: {  // the centre and the served targets nearest to it
-      std::sort(routed.begin(), routed.end(), [&](NodeIndex a, NodeIndex b) {
-        const Distance da = plan.d(centre, a);
-        const Distance db = plan.d(centre, b);
-        return da != db ? da < db : a < b;
-      });
-      break;
+// Each routed target tries the first improving move next to one of its nearest targets on
+// another route (before or after it), else into an empty route; sweeps until none improves.
+bool LocalSearch::relocate_sweep(Plan& plan) const {
+  bool changed = false;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (NodeIndex u : plan.reachable()) {
+      if (out_of_time()) return changed;
+      if (!plan.is_routed(u)) continue;
+      const auto try_move = [&](int rb, int gap) {
+        const Relocate::Move move{plan.route_of(u), plan.position_of(u), rb, gap};
+        const auto delta = relocate_.evaluate(plan, move);
+        if (delta && improves(*delta)) {
+          relocate_.apply(plan, move);
+          return true;
+        }
+        return false;
+      };
+      bool moved = false;
+      for (NodeIndex v : neighbours_[static_cast<std::size_t>(u)]) {
+        const int rb = plan.route_of(v);
+        if (rb < 0 || rb == plan.route_of(u)) continue;
+        if (try_move(rb, plan.position_of(v)) || try_move(rb, plan.position_of(v) + 1)) {
+          moved = true;
+          break;
+        }
+      }
+      if (!moved) {
+        for (int rb = 0; rb < plan.num_routes() && !moved; ++rb) {
+          if (plan.route_size(rb) == 0 && rb != plan.route_of(u)) moved = try_move(rb, 0);
+        }
+      }
+      if (moved) changed = again = true;
     }
   }
-  routed.resize(static_cast<std::size_t>(count));
-  for (NodeIndex node : routed) plan.erase(plan.route_of(node), plan.position_of(node));
-  drop_overlong_routes(plan);
+  return changed;
 }
 
-void recreate_randomly(Plan& plan, Rng& rng) {
-  std::vector<NodeIndex> order = plan.unrouted();
-  std::sort(order.begin(), order.end());
-  std::erase_if(order, [&](NodeIndex u) { return plan.instance().score(u) <= 0; });
-  const auto cheapest = [&](NodeIndex u, int& best_route, int& best_gap) {
-    best_route = -1;
-    best_gap = -1;
-    Distance best_cost = 0.0;
-    for (int r = 0; r < plan.num_routes(); ++r) {
-      for (int gap = 0; gap <= plan.route_size(r); ++gap) {
-        const Distance cost = plan.insertion_cost(r, gap, u);
-        if ((best_route < 0 || cost < best_cost) && plan.fits(plan.length(r) + cost)) {
-          best_route = r;
-          best_gap = gap;
-          best_cost = cost;
+// Each routed target u tries swapping with the route neighbours of its nearest targets w on other
+// routes (so that u lands next to w); the first improving swap is applied.
+bool LocalSearch::exchange_sweep(Plan& plan) const {
+  bool changed = false;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (NodeIndex u : plan.reachable()) {
+      if (out_of_time()) return changed;
+      if (!plan.is_routed(u)) continue;
+      for (NodeIndex w : neighbours_[static_cast<std::size_t>(u)]) {
+        const int rb = plan.route_of(w);
+        if (rb < 0 || rb == plan.route_of(u)) continue;
+        bool moved = false;
+        for (int offset : {-1, 1}) {
+          const Exchange::Move move{plan.route_of(u), plan.position_of(u), rb, plan.position_of(w) + offset};
+          const auto delta = exchange_.evaluate(plan, move);
+          if (delta && improves(*delta)) {
+            exchange_.apply(plan, move);
+            moved = true;
+            break;
+          }
+        }
+        if (moved) {
+          changed = again = true;
+          break;
         }
       }
     }
-    return best_cost;
-  };
-  // The insertion order: random, or by score or by score per extra length, each with noise.
-  const auto mode = rng.below(3);
-  if (mode == 0) {
-    for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng.below(k)]);
-  } else {
-    std::vector<std::pair<double, NodeIndex>> keyed;
-    for (NodeIndex u : order) {
-      int route = -1;
-      int gap = -1;
-      const double cost = std::max(cheapest(u, route, gap), 1e-9);
-      const double score = static_cast<double>(plan.instance().score(u));
-      const double noise = 0.75 + 0.5 * rng.uniform();
-      keyed.emplace_back(-(mode == 1 ? score : score / cost) * noise, u);
+  }
+  return changed;
+}
+
+bool LocalSearch::two_opt_star_sweep(Plan& plan) const {
+  bool changed = false;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (int ra = 0; ra < plan.num_routes(); ++ra) {
+      for (int rb = ra + 1; rb < plan.num_routes(); ++rb) {
+        if (out_of_time()) return changed;
+        if (two_opt_star_pair(plan, ra, rb)) changed = again = true;
+      }
     }
-    std::sort(keyed.begin(), keyed.end());
-    for (std::size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
   }
-  for (NodeIndex u : order) {
-    int route = -1;
-    int gap = -1;
-    cheapest(u, route, gap);
-    if (route >= 0) plan.insert(route, gap, u);
+  return changed;
+}
+
+// Every pair of cuts of routes ra and rb once, applying each improving tail swap as it is met.
+bool LocalSearch::two_opt_star_pair(Plan& plan, int ra, int rb) const {
+  bool changed = false;
+  for (int ia = 0; ia <= plan.route_size(ra); ++ia) {
+    if (out_of_time()) return changed;
+    for (int ib = 0; ib <= plan.route_size(rb); ++ib) {
+      const TwoOptStar::Move move{ra, ia, rb, ib};
+      const auto delta = two_opt_star_.evaluate(plan, move);
+      if (delta && improves(*delta)) {
+        two_opt_star_.apply(plan, move);
+        changed = true;
+      }
+    }
   }
+  return changed;
 }
 
 }  // namespace uavcover::mmas_ls

@@ -7,8 +7,9 @@
 
 #include "solvers/mmas_ls/colony.h"
 #include "solvers/mmas_ls/local_search.h"
-#include "solvers/mmas_ls/plan.h"
 #include "solvers/mmas_ls/route_pool.h"
+#include "solvers/mmas_ls/ruin_recreate.h"
+#include "solvers/routes/plan.h"
 #include "solvers/nn/nn_solver.h"
 #include "solvers/working_memory.h"
 #include "solvers/reachability.h"
@@ -21,7 +22,7 @@ namespace {
 
 using mmas_ls::Colony;
 using mmas_ls::LocalSearch;
-using mmas_ls::Plan;
+using routes::Plan;
 
 // Stützle & Hoos's schedule for MMAS with local search: early on the iteration-best deposits,
 // later the restart-best deposits more and more often.

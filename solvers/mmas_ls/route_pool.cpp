@@ -158,11 +158,12 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   for (std::size_t r = 0; r < routes_.size(); ++r) {
     if (chosen[r] > 0.5) picked.push_back(routes_[r].targets);
   }
+  // The detour through the target, even for a route's only target (unlike Plan::removal_gain,
+  // which counts the whole round trip there): the rule the recombination has always kept.
   const auto removal_gain = [&](const std::vector<NodeIndex>& route, std::size_t k) {
     const NodeIndex before = k == 0 ? Instance::start_depot() : route[k - 1];
     const NodeIndex after = k + 1 == route.size() ? instance.end_depot() : route[k + 1];
-    return instance.distance(before, route[k]) + instance.distance(route[k], after) -
-           instance.distance(before, after);
+    return routes::detour(instance, before, route[k], after);
   };
   for (NodeIndex t = instance.first_target(); t <= instance.last_target(); ++t) {
     std::vector<std::pair<std::size_t, std::size_t>> places;  // (route, position)
@@ -187,7 +188,7 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   Solution solution;
   for (auto& targets : picked) {
     if (targets.empty()) continue;
-    if (!fits_range(path_length(instance, targets), instance.flight_range())) return std::nullopt;
+    if (!fits_range(routes::path_length(instance, targets), instance.flight_range())) return std::nullopt;
     Route route;
     route.targets = std::move(targets);
     solution.routes.push_back(std::move(route));

@@ -11,9 +11,11 @@
 
 #include "models/instance.h"
 #include "solvers/deadline.h"
-#include "solvers/mmas_ls/plan.h"
+#include "solvers/routes/plan.h"
 
 namespace uavcover::mmas_ls {
+
+using routes::Plan;
 
 class RoutePool {
  public:

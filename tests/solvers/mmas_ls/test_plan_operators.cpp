@@ -1,6 +1,6 @@
-// Property tests of the mmas-ls working representation and local-search operators: every move keeps
-// the plan feasible (checked by the independent validator), evaluate() predicts exactly the change
-// apply() makes, and improve() never lowers the objective.
+// Property tests of the mmas-ls working representation, local-search operators and the driver's
+// neighbourhood sweeps: every move keeps the plan feasible (checked by the independent validator),
+// evaluate() predicts exactly the change apply() makes, and no sweep lowers the objective.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,14 +9,15 @@
 
 #include "solvers/mmas_ls/colony.h"
 #include "solvers/mmas_ls/local_search.h"
-#include "solvers/mmas_ls/operators.h"
-#include "solvers/mmas_ls/plan.h"
+#include "solvers/mmas_ls/ruin_recreate.h"
+#include "solvers/routes/plan.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
 #include "validation/validator.h"
 
 namespace uavcover::mmas_ls {
 namespace {
 
+using routes::path_length;
 using uavcover::testing::random_instance;
 
 constexpr double kDistanceCheck = 1e-9;
@@ -59,20 +60,54 @@ Plan random_plan(const Instance& instance, Rng& rng) {
   return plan;
 }
 
-Move random_move(const Plan& plan, Rng& rng) {
+// Random move fields; each operator's test reads the ones its Move has.
+struct Draw {
+  int route_a = -1;
+  int index_a = -1;
+  int route_b = -1;
+  int index_b = -1;
+  int index_c = -1;
+  int length = 1;
+  bool reversed = false;
+  NodeIndex node = -1;
+};
+
+Draw random_draw(const Plan& plan, Rng& rng) {
   const auto pick = [&](int bound) { return static_cast<int>(rng.below(static_cast<std::uint64_t>(bound))); };
-  Move move;
-  move.route_a = pick(plan.num_routes());
-  move.route_b = pick(plan.num_routes());
-  move.index_a = pick(plan.route_size(move.route_a) + 1);
-  move.index_b = pick(plan.route_size(move.route_b) + 1);
-  if (rng.below(2) == 0) move.index_b = pick(plan.route_size(move.route_a) + 1);  // intra-route moves
-  move.length = 1 + pick(3);
-  move.reversed = rng.below(2) == 0;
+  Draw draw;
+  draw.route_a = pick(plan.num_routes());
+  draw.route_b = pick(plan.num_routes());
+  draw.index_a = pick(plan.route_size(draw.route_a) + 1);
+  draw.index_b = pick(plan.route_size(draw.route_b) + 1);
+  if (rng.below(2) == 0) draw.index_b = pick(plan.route_size(draw.route_a) + 1);  // intra-route moves
+  draw.index_c = pick(plan.route_size(draw.route_b) + 1);
+  draw.length = 1 + pick(3);
+  draw.reversed = rng.below(2) == 0;
   const auto& unrouted = plan.unrouted();
-  move.node = unrouted.empty() ? plan.instance().first_target()
+  draw.node = unrouted.empty() ? plan.instance().first_target()
                                : unrouted[static_cast<std::size_t>(pick(static_cast<int>(unrouted.size())))];
-  return move;
+  return draw;
+}
+
+// Random moves of one operator on random plans: whenever evaluate() accepts, apply() keeps the plan
+// valid and consistent and changes it by exactly the predicted delta. Counts the applied moves.
+template <LocalSearchOperator Operator, class ToMove>
+void check_evaluate_predicts_apply(const Operator& op, const Instance& instance, Rng& rng, ToMove to_move,
+                                   int& applied) {
+  for (int attempt = 0; attempt < 60; ++attempt) {
+    Plan plan = random_plan(instance, rng);
+    const typename Operator::Move move = to_move(random_draw(plan, rng));
+    const auto delta = op.evaluate(plan, move);
+    if (!delta) continue;
+    const Objective before = plan.objective();
+    op.apply(plan, move);
+    ++applied;
+    const ValidationReport report = validate(plan);
+    ASSERT_TRUE(report.ok()) << op.name() << ": " << report.summary();
+    expect_consistent(plan);
+    EXPECT_EQ(plan.score() - before.score, delta->score) << op.name();
+    EXPECT_NEAR(plan.total_distance() - before.distance, delta->distance, 1e-7) << op.name();
+  }
 }
 
 struct Scenario {
@@ -91,50 +126,64 @@ TEST_P(OperatorProperties, EvaluatePredictsApplyAndKeepsFeasibility) {
   for (int trial = 0; trial < 12; ++trial) {
     const Instance instance =
         random_instance(rng, scenario.targets, scenario.uavs, scenario.range_factor, scenario.closed);
-    const LocalSearch search(instance, 6);
-    for (const LocalSearchOperator* op : search.operators()) {
-      for (int attempt = 0; attempt < 60; ++attempt) {
-        Plan plan = random_plan(instance, rng);
-        const Move move = random_move(plan, rng);
-        const auto delta = op->evaluate(plan, move);
-        if (!delta) continue;
-        const Objective before = plan.objective();
-        op->apply(plan, move);
-        ++applied;
-        const ValidationReport report = validate(plan);
-        ASSERT_TRUE(report.ok()) << op->name() << ": " << report.summary();
-        expect_consistent(plan);
-        EXPECT_EQ(plan.score() - before.score, delta->score) << op->name();
-        EXPECT_NEAR(plan.total_distance() - before.distance, delta->distance, 1e-7) << op->name();
-      }
-    }
+    const bool symmetric = symmetric_distances(instance);
+    using D = const Draw&;
+    check_evaluate_predicts_apply(
+        TwoOpt(symmetric), instance, rng, [](D d) { return TwoOpt::Move{d.route_a, d.index_a, d.index_b}; },
+        applied);
+    check_evaluate_predicts_apply(
+        OrOpt(symmetric), instance, rng,
+        [](D d) { return OrOpt::Move{d.route_a, d.index_a, d.length, d.index_b, d.reversed}; }, applied);
+    check_evaluate_predicts_apply(
+        Relocate{}, instance, rng, [](D d) { return Relocate::Move{d.route_a, d.index_a, d.route_b, d.index_b}; },
+        applied);
+    check_evaluate_predicts_apply(
+        Exchange{}, instance, rng, [](D d) { return Exchange::Move{d.route_a, d.index_a, d.route_b, d.index_b}; },
+        applied);
+    check_evaluate_predicts_apply(
+        TwoOptStar{}, instance, rng,
+        [](D d) { return TwoOptStar::Move{d.route_a, d.index_a, d.route_b, d.index_b}; }, applied);
+    check_evaluate_predicts_apply(
+        Insert{}, instance, rng, [](D d) { return Insert::Move{d.node, d.route_a, d.index_a}; }, applied);
+    check_evaluate_predicts_apply(
+        Replace{}, instance, rng, [](D d) { return Replace::Move{d.route_a, d.index_a, d.node, d.index_b}; },
+        applied);
+    check_evaluate_predicts_apply(
+        EjectionInsert{}, instance, rng,
+        [](D d) { return EjectionInsert::Move{d.route_a, d.index_a, d.node, d.index_b, d.route_b, d.index_c}; },
+        applied);
+    check_evaluate_predicts_apply(
+        InsertAndShorten(symmetric, nullptr), instance, rng,
+        [](D d) { return InsertAndShorten::Move{d.node, d.route_a, d.index_a}; }, applied);
+    check_evaluate_predicts_apply(
+        DropAndFill{}, instance, rng, [](D d) { return DropAndFill::Move{d.route_a, d.index_a}; }, applied);
   }
   EXPECT_GT(applied, 100);  // the random moves did exercise the operators
 }
 
-TEST_P(OperatorProperties, ImproveNeverLowersTheObjective) {
+TEST_P(OperatorProperties, SweepsNeverLowerTheObjective) {
   const Scenario scenario = GetParam();
   Rng rng(99 + static_cast<Seed>(scenario.targets));
   for (int trial = 0; trial < 10; ++trial) {
     const Instance instance =
         random_instance(rng, scenario.targets, scenario.uavs, scenario.range_factor, scenario.closed);
     const LocalSearch search(instance, 6);
-    for (const LocalSearchOperator* op : search.operators()) {
+    for (const Neighbourhood neighbourhood : kNeighbourhoods) {
       Plan plan = random_plan(instance, rng);
       const Objective before = plan.objective();
-      const bool changed = op->improve(plan);
+      const bool changed = search.improve(plan, neighbourhood);
       const ValidationReport report = validate(plan);
-      ASSERT_TRUE(report.ok()) << op->name() << ": " << report.summary();
+      ASSERT_TRUE(report.ok()) << name(neighbourhood) << ": " << report.summary();
       expect_consistent(plan);
-      EXPECT_FALSE(is_better(before, plan.objective())) << op->name();
+      EXPECT_FALSE(is_better(before, plan.objective())) << name(neighbourhood);
       if (changed) {
-        EXPECT_TRUE(is_better(plan.objective(), before)) << op->name();
+        EXPECT_TRUE(is_better(plan.objective(), before)) << name(neighbourhood);
       }
     }
   }
 }
 
-TEST_P(OperatorProperties, FullLocalSearchIsALocalOptimumOfEveryOperator) {
+TEST_P(OperatorProperties, FullLocalSearchIsALocalOptimumOfEveryNeighbourhood) {
   const Scenario scenario = GetParam();
   Rng rng(7 + static_cast<Seed>(scenario.uavs));
   for (int trial = 0; trial < 6; ++trial) {
@@ -146,10 +195,10 @@ TEST_P(OperatorProperties, FullLocalSearchIsALocalOptimumOfEveryOperator) {
     search.run(plan);
     ASSERT_TRUE(validate(plan).ok());
     EXPECT_FALSE(is_better(before, plan.objective()));
-    // With full neighbour lists no single operator finds anything more.
-    for (const LocalSearchOperator* op : search.operators()) {
+    // With full neighbour lists no single neighbourhood finds anything more.
+    for (const Neighbourhood neighbourhood : kNeighbourhoods) {
       Plan copy = plan;
-      EXPECT_FALSE(op->improve(copy)) << op->name();
+      EXPECT_FALSE(search.improve(copy, neighbourhood)) << name(neighbourhood);
     }
   }
 }

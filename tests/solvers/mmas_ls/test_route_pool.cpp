@@ -10,8 +10,8 @@
 #include "solvers/deadline.h"
 #include "solvers/mmas_ls/colony.h"
 #include "solvers/mmas_ls/local_search.h"
-#include "solvers/mmas_ls/plan.h"
 #include "solvers/mmas_ls/route_pool.h"
+#include "solvers/routes/plan.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
 #include "validation/validator.h"
 

@@ -1,16 +1,18 @@
 #pragma once
-// The local search's working representation of a TOP solution: m routes as arrays of targets with
-// each target's route and position, cached route lengths, and the list of reachable targets that no
-// route serves. Every edit keeps these caches exact (route lengths are recomputed from the distance
-// matrix after each edit, so no floating-point drift builds up). The output `Solution` is made from
+// The working representation of a TOP solution that the route-based solvers edit: m routes as
+// arrays of targets with each target's route and position, cached route lengths and prefixes, the
+// list of reachable targets that no route serves, and a cache of cheapest insertions. Every edit
+// keeps these exact (route lengths are recomputed from the distance matrix after each edit, so no
+// floating-point drift builds up) and bumps the route's version. The output `Solution` is made from
 // it only at the end (to_solution).
 #include <vector>
 
 #include "models/instance.h"
 #include "models/solution.h"
 #include "models/types.h"
+#include "solvers/routes/insertion.h"
 
-namespace uavcover::mmas_ls {
+namespace uavcover::routes {
 
 class Plan {
  public:
@@ -55,14 +57,16 @@ class Plan {
     const Distance added = d(a, node) + d(node, b);
     return route_size(r) == 0 ? added : added - d(a, b);
   }
-  // Length saved by taking the target at `index` out of route r.
+  // Length saved by taking the target at `index` out of route r (all of it for the only target).
   Distance removal_gain(int r, int index) const {
     if (route_size(r) == 1) return length(r);
-    const NodeIndex a = node_before(r, index);
-    const NodeIndex b = node_after(r, index);
-    const NodeIndex v = route(r)[static_cast<std::size_t>(index)];
-    return d(a, v) + d(v, b) - d(a, b);
+    return detour(*instance_, node_before(r, index), route(r)[static_cast<std::size_t>(index)],
+                  node_after(r, index));
   }
+  // The cheapest gap of route r for `node` and its insertion_cost (the first of equally cheap
+  // gaps), from the plan's cache: O(1) while route r is unchanged since the last call for `node`,
+  // O(route size) otherwise. Not for two threads at once on one plan (the cache fills in place).
+  Insertion cheapest_insertion(int r, NodeIndex node) const { return insertion_cache_.get(*this, r, node); }
   // Flown distance from the start depot to the target at `index` of route r.
   Distance distance_to(int r, int index) const {
     return prefixes_[static_cast<std::size_t>(r)][static_cast<std::size_t>(index)];
@@ -70,7 +74,8 @@ class Plan {
   // Flown distance from the target at `index` of route r to the end depot.
   Distance distance_from(int r, int index) const { return length(r) - distance_to(r, index); }
 
-  // Bumped by every edit of route r: lets the local search skip routes it has already optimised.
+  // Bumped by every edit of route r: lets the local search skip routes it has already optimised,
+  // and tells the insertion cache which entries are stale.
   unsigned long long version(int r) const { return versions_[static_cast<std::size_t>(r)]; }
 
   Score score() const { return score_; }
@@ -112,9 +117,10 @@ class Plan {
   std::vector<NodeIndex> unrouted_;
   std::vector<NodeIndex> reachable_;
   Score score_ = 0;
+  mutable InsertionCache insertion_cache_;
 };
 
 // Exact length of start -> targets -> end (0 for no targets).
 Distance path_length(const Instance& instance, const std::vector<NodeIndex>& targets);
 
-}  // namespace uavcover::mmas_ls
+}  // namespace uavcover::routes

@@ -1,9 +1,9 @@
-#include "solvers/mmas_ls/plan.h"
+#include "solvers/routes/plan.h"
 
 #include <algorithm>
 #include <cassert>
 
-namespace uavcover::mmas_ls {
+namespace uavcover::routes {
 
 Distance path_length(const Instance& instance, const std::vector<NodeIndex>& targets) {
   if (targets.empty()) return 0.0;
@@ -150,4 +150,4 @@ void Plan::assign(int r1, std::vector<NodeIndex> targets1, int r2, std::vector<N
   assign(r2, std::move(targets2));
 }
 
-}  // namespace uavcover::mmas_ls
+}  // namespace uavcover::routes

@@ -1,0 +1,30 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "solvers/mmas_ls/operators/operator.h"
+
+namespace uavcover::mmas_ls {
+
+// Drop one target and refill its route: remove the target at (route, index), then greedily insert
+// unrouted targets into that route alone, best score per extra length first. Catches
+// one-for-several trades that no single Replace makes. Not O(1): evaluate() simulates the refill —
+// a screen of every unrouted target (O(1) each with the plan's insertion cache), then one greedy
+// round per target that comes in, each O(P·k) for a pool of P candidates and a route of k targets.
+class DropAndFill {
+ public:
+  struct Move {
+    int route = -1;
+    int index = -1;
+  };
+  const char* name() const { return "drop-and-fill"; }
+  std::optional<Delta> evaluate(const Plan& plan, const Move& move) const;
+  void apply(Plan& plan, const Move& move) const;
+  // The refilled route and its change (zero, and the route as it is, when the drop leaves it
+  // overlong: only on matrices that break the triangle inequality). evaluate() and apply() in one,
+  // for the driver's sweep.
+  std::vector<NodeIndex> refill(const Plan& plan, const Move& move, Delta& delta) const;
+};
+static_assert(LocalSearchOperator<DropAndFill>);
+
+}  // namespace uavcover::mmas_ls

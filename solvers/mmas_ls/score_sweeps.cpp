@@ -1,0 +1,190 @@
+// The local-search sweeps that raise the score (LocalSearch, local_search.h). Every cheapest gap
+// comes from the plan's insertion cache, so a route is rescanned only for the targets asked about
+// after it changed.
+#include <algorithm>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "solvers/mmas_ls/local_search.h"
+#include "solvers/mmas_ls/operators/insertion_priority.h"
+
+namespace uavcover::mmas_ls {
+
+namespace {
+// Insert-and-shorten tries targets that overflow a route by at most this share of its length:
+// 2-opt / Or-opt rarely win back more.
+constexpr double kNearMissOverflow = 0.05;
+
+// Unrouted targets, highest score first (ties by index).
+std::vector<NodeIndex> unrouted_by_score(const Plan& plan) {
+  const Instance& instance = plan.instance();
+  std::vector<NodeIndex> order = plan.unrouted();
+  std::sort(order.begin(), order.end(), [&](NodeIndex a, NodeIndex b) {
+    return instance.score(a) != instance.score(b) ? instance.score(a) > instance.score(b) : a < b;
+  });
+  return order;
+}
+}  // namespace
+
+// Greedy insertion: keep inserting the unrouted target with the best score per extra length at its
+// cheapest feasible gap (ties: the lower target, then the lower route).
+bool LocalSearch::insert_sweep(Plan& plan) const {
+  const int routes = plan.num_routes();
+  const Instance& instance = plan.instance();
+  bool changed = false;
+  while (true) {
+    if (out_of_time()) return changed;
+    NodeIndex best_node = -1;
+    int best_route = -1;
+    int best_gap = -1;
+    double best_priority = -1.0;
+    for (NodeIndex u : plan.unrouted()) {
+      if (instance.score(u) <= 0) continue;
+      for (int r = 0; r < routes; ++r) {
+        const routes::Insertion insertion = plan.cheapest_insertion(r, u);
+        if (!plan.fits(plan.length(r) + insertion.cost)) continue;
+        const double priority = insertion_priority(instance.score(u), insertion.cost);
+        if (priority > best_priority || (priority == best_priority && u < best_node)) {
+          best_priority = priority;
+          best_node = u;
+          best_route = r;
+          best_gap = insertion.gap;
+        }
+      }
+    }
+    if (best_node < 0) break;
+    insert_.apply(plan, {best_node, best_route, best_gap});
+    changed = true;
+  }
+  return changed;
+}
+
+// The best replacement over all (routed, unrouted) pairs, applied until none improves: more score,
+// or the same score for less distance (which frees range for Insert).
+bool LocalSearch::replace_sweep(Plan& plan) const {
+  const Instance& instance = plan.instance();
+  bool changed = false;
+  while (true) {
+    std::optional<Replace::Move> best_move;
+    Delta best_delta;
+    for (int r = 0; r < plan.num_routes(); ++r) {
+      for (int i = 0; i < plan.route_size(r); ++i) {
+        if (out_of_time()) return changed;
+        const NodeIndex v = plan.route(r)[static_cast<std::size_t>(i)];
+        const Distance freed = plan.length(r) - plan.removal_gain(r, i);
+        for (NodeIndex u : plan.unrouted()) {
+          const Score gain = instance.score(u) - instance.score(v);
+          if (gain < 0 || (best_move && gain < best_delta.score)) continue;
+          const Distance bound = routes::insertion_bound_without(plan, r, i, u);
+          if (!plan.fits(freed + bound)) continue;
+          if (gain == 0 && bound >= plan.removal_gain(r, i)) continue;  // cannot shorten either
+          const auto [gap, cost] = routes::cheapest_insertion_without(plan, r, i, u);
+          if (!plan.fits(plan.length(r) - plan.removal_gain(r, i) + cost)) continue;
+          const Delta delta{gain, cost - plan.removal_gain(r, i)};
+          if (!improves(delta)) continue;
+          if (!best_move || preferred(delta, best_delta)) {
+            best_move = Replace::Move{r, i, u, gap};
+            best_delta = delta;
+          }
+        }
+      }
+    }
+    if (!best_move) break;
+    replace_.apply(plan, *best_move);
+    changed = true;
+  }
+  return changed;
+}
+
+// The best ejection chain for the highest-scoring unrouted targets first (a lower score cannot
+// beat a move already found), applied until none is left.
+bool LocalSearch::ejection_insert_sweep(Plan& plan) const {
+  const Instance& instance = plan.instance();
+  const int routes = plan.num_routes();
+  if (routes < 2) return false;
+  bool changed = false;
+  while (true) {
+    std::optional<EjectionInsert::Move> best_move;
+    Delta best_delta;
+    for (NodeIndex u : unrouted_by_score(plan)) {
+      if (out_of_time()) return changed;
+      if (instance.score(u) <= 0) continue;
+      if (best_move && instance.score(u) < best_delta.score) break;
+      for (int ra = 0; ra < routes; ++ra) {
+        for (int i = 0; i < plan.route_size(ra); ++i) {
+          const Distance reduced = plan.length(ra) - plan.removal_gain(ra, i);
+          if (!plan.fits(reduced + routes::insertion_bound_without(plan, ra, i, u))) continue;
+          const auto [gap, cost] = routes::cheapest_insertion_without(plan, ra, i, u);
+          if (!plan.fits(reduced + cost)) continue;
+          const NodeIndex v = plan.route(ra)[static_cast<std::size_t>(i)];
+          for (int rb = 0; rb < routes; ++rb) {
+            if (rb == ra) continue;
+            const routes::Insertion into = plan.cheapest_insertion(rb, v);
+            if (!plan.fits(plan.length(rb) + into.cost)) continue;
+            const Delta delta{instance.score(u), reduced + cost - plan.length(ra) + into.cost};
+            if (!best_move || preferred(delta, best_delta)) {
+              best_move = EjectionInsert::Move{ra, i, u, gap, rb, into.gap};
+              best_delta = delta;
+            }
+          }
+        }
+      }
+    }
+    if (!best_move) break;
+    ejection_insert_.apply(plan, *best_move);
+    changed = true;
+  }
+  return changed;
+}
+
+// Every (route, target) drop in turn, applied when the refilled route is better.
+bool LocalSearch::drop_and_fill_sweep(Plan& plan) const {
+  bool changed = false;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (int r = 0; r < plan.num_routes(); ++r) {
+      for (int i = 0; i < plan.route_size(r); ++i) {
+        if (out_of_time()) return changed;
+        Delta delta;
+        auto targets = drop_and_fill_.refill(plan, {r, i}, delta);
+        if (improves(delta)) {
+          plan.assign(r, std::move(targets));
+          changed = again = true;
+        }
+      }
+    }
+  }
+  return changed;
+}
+
+// Only the near misses: targets whose cheapest insertion overflows a route by at most
+// kNearMissOverflow of its length; the first that fits after shortening goes in.
+bool LocalSearch::insert_and_shorten_sweep(Plan& plan) const {
+  const Instance& instance = plan.instance();
+  bool changed = false;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (NodeIndex u : unrouted_by_score(plan)) {
+      if (out_of_time()) return changed;
+      if (instance.score(u) <= 0 || plan.is_routed(u)) continue;
+      for (int r = 0; r < plan.num_routes(); ++r) {
+        const routes::Insertion insertion = plan.cheapest_insertion(r, u);
+        const Distance overflow = plan.length(r) + insertion.cost - instance.flight_range();
+        if (overflow > kNearMissOverflow * plan.length(r)) continue;
+        const InsertAndShorten::Move move{u, r, insertion.gap};
+        const auto delta = insert_and_shorten_.evaluate(plan, move);
+        if (delta && improves(*delta)) {
+          insert_and_shorten_.apply(plan, move);
+          changed = again = true;
+          break;
+        }
+      }
+    }
+  }
+  return changed;
+}
+
+}  // namespace uavcover::mmas_ls
