@@ -42,8 +42,6 @@ double number(const nlohmann::json& value) { return value.is_number() ? value.ge
 
 Run solve(const Instance& instance, const MipParams& params, double limit_s) {
   SolveContext context;
-  Rng rng(context.seed);
-  context.rng = &rng;
   context.deadline = Deadline(limit_s);
   const SolveResult result = make_mip_solver(params)->solve(instance, context);
   const nlohmann::json& d = result.stats.details;

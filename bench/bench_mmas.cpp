@@ -136,10 +136,8 @@ void BM_PaperRun(benchmark::State& state) {
   const auto solver = make_mmas_solver(params);
   Objective found;
   for (auto _ : state) {
-    Rng rng(1);
     SolveContext context;
     context.seed = 1;
-    context.rng = &rng;
     context.threads = static_cast<int>(state.range(0));
     const SolveResult result = solver->solve(instance, context);
     found = objective(instance, result.solution);

@@ -123,10 +123,8 @@ void BM_DefaultRun(benchmark::State& state, const std::string& spec) {
   double score = 0.0;
   double iterations = 0.0;
   for (auto _ : state) {
-    Rng rng(1);
     SolveContext context;
     context.seed = 1;
-    context.rng = &rng;
     const SolveResult result = solver->solve(instance, context);
     score += static_cast<double>(objective(instance, result.solution).score);
     iterations += static_cast<double>(result.stats.iterations);

@@ -17,10 +17,8 @@ ClaimedSolution claim_of(const Instance& instance, const Solution& solution) {
 ValidatedRun run_validated(const Instance& instance, const SolverOptions& options, const RunSpec& spec) {
   if (spec.threads < 1) throw std::invalid_argument("--threads must be at least 1");
   auto solver = make_solver(spec.solver, options);
-  Rng rng(spec.seed);
   SolveContext context;
   context.seed = spec.seed;
-  context.rng = &rng;
   context.deadline = Deadline(spec.time_limit_s, spec.stop_flag);
   context.progress = spec.progress;
   context.threads = spec.threads;

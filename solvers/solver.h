@@ -1,7 +1,8 @@
 #pragma once
 // The one interface every solver implements (NN, MMAS, the MIP, the exact DP, MMAS with local
-// search). A solver gets an instance, its parameters (fixed at construction), a seeded random
-// generator, a deadline and an optional progress callback; it returns a solution and statistics.
+// search). A solver gets an instance, its parameters (fixed at construction), a seed to derive its
+// random streams from, a deadline and an optional progress callback; it returns a solution and
+// statistics.
 #include <functional>
 #include <limits>
 #include <memory>
@@ -46,8 +47,7 @@ struct TraceRow {
 };
 
 struct SolveContext {
-  Seed seed = 1;      // the run's seed; solvers derive their streams from it (Rng::derive)
-  Rng* rng = nullptr; // a generator seeded with `seed`, for sequential draws
+  Seed seed = 1;  // the run's seed; solvers derive their streams from it (Rng::derive)
   Deadline deadline;
   ProgressCallback progress;  // may be empty
   int threads = 1;

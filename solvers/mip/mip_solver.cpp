@@ -421,8 +421,6 @@ Solution MipSolver::warm_start(const Instance& instance, SolveContext& context,
     // A quarter of the time left at most: the MIP needs the rest.
     SolveContext sub;
     sub.seed = Rng::derive(context.seed, 0x6d6970 /* "mip" */).next();
-    Rng sub_rng(sub.seed);
-    sub.rng = &sub_rng;
     sub.deadline = share_of_time_left(context.deadline, 0.25);
     sub.threads = context.threads;
     const SolveResult found = make_solver(heuristic, options)->solve(instance, sub);

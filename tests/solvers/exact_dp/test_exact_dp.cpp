@@ -30,8 +30,6 @@ Spec random_spec(Rng& rng, int targets) {
 
 SolveResult solve_dp(const Instance& instance, ExactDpParams params = {}) {
   SolveContext context;
-  Rng rng(context.seed);
-  context.rng = &rng;
   return make_exact_dp_solver(params)->solve(instance, context);
 }
 
@@ -174,8 +172,6 @@ TEST(ExactDp, ExpiredDeadlineGivesAFeasibleNonOptimalAnswer) {
   spec.uavs = 2;
   const Instance instance = make_instance(spec);
   SolveContext context;
-  Rng context_rng(1);
-  context.rng = &context_rng;
   context.deadline = Deadline(1e-9);
   const SolveResult result = make_exact_dp_solver({})->solve(instance, context);
   EXPECT_TRUE(result.stats.interrupted);

@@ -24,8 +24,6 @@ using testing::random_spec;
 
 SolveResult run(const std::unique_ptr<Solver>& solver, const Instance& instance, double limit_s = 0.0) {
   SolveContext context;
-  Rng rng(context.seed);
-  context.rng = &rng;
   context.deadline = Deadline(limit_s);
   return solver->solve(instance, context);
 }
@@ -173,8 +171,6 @@ TEST(Mip, ExpiredDeadlineStopsInPreprocessingWithTheTrivialBound) {
   const Instance instance = make_instance(spec);
   const std::atomic<bool> stop{true};
   SolveContext context;
-  Rng context_rng(1);
-  context.rng = &context_rng;
   context.deadline = Deadline(0.0, &stop);
   const SolveResult result = make_mip_solver({})->solve(instance, context);
   EXPECT_TRUE(validate(instance, result.solution).ok());

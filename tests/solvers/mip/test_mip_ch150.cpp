@@ -45,8 +45,6 @@ std::vector<Case> cases() {
 SolveResult run(Solver& solver, const Instance& instance, Seed seed) {
   SolveContext context;
   context.seed = seed;
-  Rng rng(seed);
-  context.rng = &rng;
   return solver.solve(instance, context);
 }
 
@@ -120,8 +118,6 @@ TEST(MipCh150, RootLpCutShortByTheDeadlineClaimsNoBound) {
   params.distance_phase = false;
   const auto solver = make_mip_solver(params);
   SolveContext context;
-  Rng rng(context.seed);
-  context.rng = &rng;
   context.deadline = Deadline(0.6);
   const SolveResult result = solver->solve(instance, context);
   const Score score = validated_score(instance, result.solution, "mip");

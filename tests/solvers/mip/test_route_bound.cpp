@@ -32,8 +32,6 @@ using testing::random_spec;
 
 Objective optimal_objective(const Instance& instance) {
   SolveContext context;
-  Rng rng(context.seed);
-  context.rng = &rng;
   const SolveResult result = make_exact_dp_solver({})->solve(instance, context);
   EXPECT_TRUE(result.stats.optimal);
   return objective(instance, result.solution);
@@ -131,8 +129,6 @@ TEST(RouteBound, StartRoutesJoinTheMaster) {
   const mip::TopFormulation formulation = mip::build_formulation(instance);
   // The optimal routes, in local numbering.
   SolveContext context;
-  Rng dp_rng(context.seed);
-  context.rng = &dp_rng;
   const Solution best = make_exact_dp_solver({})->solve(instance, context).solution;
   const std::vector<std::vector<int>> routes = mip::local_routes(formulation, instance, best);
   ASSERT_FALSE(routes.empty());
@@ -267,8 +263,6 @@ TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt
     const int size = 4 + static_cast<int>(rng.below(7));
     const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
     SolveContext context;
-    Rng dp_rng(context.seed);
-    context.rng = &dp_rng;
     const SolveResult exact = make_exact_dp_solver({})->solve(instance, context);
     const Objective best = objective(instance, exact.solution);
     if (best.score == 0) continue;

@@ -60,10 +60,8 @@ MmasParams small_params(int ants = 10, int iterations = 20) {
 SolveResult run(const Instance& instance, const MmasParams& params, Seed seed = 1, int threads = 1,
                 std::vector<TraceRow>* trace = nullptr) {
   auto solver = make_mmas_solver(params);
-  Rng rng(seed);
   SolveContext context;
   context.seed = seed;
-  context.rng = &rng;
   context.threads = threads;
   context.trace = trace;
   return solver->solve(instance, context);
@@ -332,9 +330,7 @@ TEST(MmasSolver, ExpiredDeadlineReturnsTheNnStart) {
   const Instance instance = random_instance({.targets = 40, .seed = 9});
   const std::atomic<bool> stop{true};
   auto solver = make_mmas_solver(small_params());
-  Rng rng(1);
   SolveContext context;
-  context.rng = &rng;
   context.deadline = Deadline(0.0, &stop);
   const SolveResult result = solver->solve(instance, context);
   expect_valid(instance, result.solution);
@@ -348,9 +344,7 @@ TEST(MmasSolver, StopsAtTheIterationWhereTheDeadlineExpires) {
   std::atomic<bool> stop{false};
   std::vector<long long> reported;
   auto solver = make_mmas_solver(small_params(5, 50));
-  Rng rng(1);
   SolveContext context;
-  context.rng = &rng;
   context.deadline = Deadline(0.0, &stop);
   context.progress = [&](const Progress& progress) {
     reported.push_back(progress.iteration);

@@ -28,10 +28,8 @@ ValidationReport validate(const Instance& instance, const Solution& solution) {
 
 SolveResult run(const Instance& instance, const MmasLsParams& params, Seed seed, int threads = 1) {
   auto solver = make_mmas_ls_solver(params);
-  Rng rng(seed);
   SolveContext context;
   context.seed = seed;
-  context.rng = &rng;
   context.threads = threads;
   return solver->solve(instance, context);
 }
@@ -168,11 +166,9 @@ TEST(MmasLsSolver, TraceAndProgressAreReported) {
   params.iterations = 15;
   params.stall_iterations = 1000;
   auto solver = make_mmas_ls_solver(params);
-  Rng context_rng(1);
   std::vector<TraceRow> trace;
   int progress_calls = 0;
   SolveContext context;
-  context.rng = &context_rng;
   context.trace = &trace;
   context.progress = [&](const Progress&) { ++progress_calls; };
   const SolveResult result = solver->solve(instance, context);
@@ -192,9 +188,7 @@ TEST(MmasLsSolver, ExpiredDeadlineStillReturnsAFeasibleSolution) {
   const Instance instance = random_instance(rng, 30, 3, 0.7, false);
   auto solver = make_mmas_ls_solver(MmasLsParams{});
   const std::atomic<bool> stop{true};
-  Rng context_rng(1);
   SolveContext context;
-  context.rng = &context_rng;
   context.deadline = Deadline(0.0, &stop);
   const SolveResult result = solver->solve(instance, context);
   EXPECT_TRUE(validate(instance, result.solution).ok());
@@ -210,9 +204,7 @@ TEST(MmasLsSolver, RaisedStopFlagSkipsEvenTheFirstLocalSearch) {
   Rng rng(12);
   const Instance instance = random_instance(rng, 80, 3, 0.8, true);
   const Solution start = without_empty_routes(nearest_neighbour_routes(instance));
-  Rng context_rng(1);
   SolveContext context;
-  context.rng = &context_rng;
   const std::atomic<bool> stop{true};
   context.deadline = Deadline(0.0, &stop);
   const SolveResult result = make_mmas_ls_solver(MmasLsParams{})->solve(instance, context);
@@ -233,9 +225,7 @@ TEST(MmasLsSolver, TinyLimitsGiveValidAnswersAndBounds) {
   const Instance instance = random_instance(rng, 150, 4, 0.6, false);
   for (const double limit : {1e-6, 1e-4, 1e-3, 1e-2, 5e-2}) {
     SCOPED_TRACE(limit);
-    Rng context_rng(1);
     SolveContext context;
-    context.rng = &context_rng;
     context.deadline = Deadline(limit);
     const SolveResult result = make_mmas_ls_solver(MmasLsParams{})->solve(instance, context);
     const ValidationReport report = validate(instance, result.solution);

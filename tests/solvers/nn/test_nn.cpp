@@ -90,9 +90,7 @@ TEST(NearestNeighbour, TheRuleIsASolverOptionWithCheckedNames) {
   SolverOptions options;
   options.nn.rule = parse_nn_rule("nearest-then-home");
   EXPECT_EQ(make_solver("nn", options)->parameters().at("rule"), "nearest-then-home");
-  Rng rng(1);
   SolveContext context;
-  context.rng = &rng;
   EXPECT_EQ(routes_of(make_solver("nn", options)->solve(detour_instance(1), context).solution),
             (std::vector<std::vector<NodeIndex>>{{1}}));
   for (const auto& name : nn_rule_names()) EXPECT_EQ(to_string(parse_nn_rule(name)), name);
@@ -102,9 +100,7 @@ TEST(NearestNeighbour, TheRuleIsASolverOptionWithCheckedNames) {
 TEST(NearestNeighbour, SolverThroughTheRegistryIsValid) {
   const Instance instance = line_instance(2, 8.0);
   auto solver = make_solver("nn", SolverOptions{});
-  Rng rng(1);
   SolveContext context;
-  context.rng = &rng;
   const SolveResult result = solver->solve(instance, context);
   ClaimedSolution claimed;
   for (const Route& route : result.solution.routes) claimed.routes.push_back(route.targets);

@@ -19,10 +19,8 @@ inline SolverOptions small_budgets() {
 inline SolveResult solve_with(const std::string& solver, const Instance& instance, Seed seed,
                               Deadline deadline = Deadline()) {
   auto made = make_solver(solver, small_budgets());
-  Rng rng(seed);
   SolveContext context;
   context.seed = seed;
-  context.rng = &rng;
   context.deadline = deadline;
   return made->solve(instance, context);
 }
