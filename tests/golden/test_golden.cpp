@@ -62,10 +62,8 @@ struct GoldenCase {
 
 json run_case(const GoldenCase& c) {
   const auto solver = make_solver(c.solver, c.options);
-  Rng rng(c.seed);
   SolveContext context;
   context.seed = c.seed;
-  context.rng = &rng;
   const std::clock_t started = std::clock();
   const SolveResult result = solver->solve(c.instance, context);
   // CPU seconds per case, so a slow case is seen (never asserted: speed is for the benchmarks).
