@@ -62,9 +62,10 @@ class MmasLsSolver final : public Solver {
 
   SolveResult solve(const Instance& instance, SolveContext& context) override {
     // A Plan per ant and three per chain (the chain, its best, its job's copy); a Plan keeps per
-    // node its route, position and prefix length, per route a vector of nodes and one of prefixes.
+    // node its route, position and prefix length and, once searched, a 24-byte insertion-cache
+    // entry per route; per route a vector of nodes and one of prefixes.
     check_working_memory(static_cast<double>(params_.ants) + 3.0 * params_.perturbations,
-                         working_solution_bytes(instance, 20, 80),
+                         working_solution_bytes(instance, 20.0 + 24.0 * instance.uavs(), 80),
                          "--ants " + std::to_string(params_.ants) + " --perturbations " +
                              std::to_string(params_.perturbations));
     SolveResult result;
