@@ -99,9 +99,12 @@ void LocalSearch::run(Plan& plan) const {
   }
 }
 
-// Each routed target tries the first improving move next to one of its nearest targets on
-// another route (before or after it), else into an empty route; sweeps until none improves.
-bool LocalSearch::relocate_sweep(Plan& plan) const {
+namespace {
+// Offers every routed target to `try_target` (which applies at most one move for it and says
+// whether it did), pass after pass until a whole pass applies nothing; true when anything was
+// applied. Returns between two targets once `out_of_time()`.
+template <class OutOfTime, class TryTarget>
+bool sweep_routed_targets(const Plan& plan, OutOfTime out_of_time, TryTarget try_target) {
   bool changed = false;
   bool again = true;
   while (again) {
@@ -109,66 +112,56 @@ bool LocalSearch::relocate_sweep(Plan& plan) const {
     for (NodeIndex u : plan.reachable()) {
       if (out_of_time()) return changed;
       if (!plan.is_routed(u)) continue;
-      const auto try_move = [&](int rb, int gap) {
-        const Relocate::Move move{plan.route_of(u), plan.position_of(u), rb, gap};
-        const auto delta = relocate_.evaluate(plan, move);
-        if (delta && improves(*delta)) {
-          relocate_.apply(plan, move);
-          return true;
-        }
-        return false;
-      };
-      bool moved = false;
-      for (NodeIndex v : neighbours_[static_cast<std::size_t>(u)]) {
-        const int rb = plan.route_of(v);
-        if (rb < 0 || rb == plan.route_of(u)) continue;
-        if (try_move(rb, plan.position_of(v)) || try_move(rb, plan.position_of(v) + 1)) {
-          moved = true;
-          break;
-        }
-      }
-      if (!moved) {
-        for (int rb = 0; rb < plan.num_routes() && !moved; ++rb) {
-          if (plan.route_size(rb) == 0 && rb != plan.route_of(u)) moved = try_move(rb, 0);
-        }
-      }
-      if (moved) changed = again = true;
+      if (try_target(u)) changed = again = true;
     }
   }
   return changed;
+}
+}  // namespace
+
+// Each routed target tries the first improving move next to one of its nearest targets on
+// another route (before or after it), else into an empty route.
+bool LocalSearch::relocate_sweep(Plan& plan) const {
+  return sweep_routed_targets(plan, [this] { return out_of_time(); }, [&](NodeIndex u) {
+    const auto try_move = [&](int rb, int gap) {
+      const Relocate::Move move{plan.route_of(u), plan.position_of(u), rb, gap};
+      const auto delta = relocate_.evaluate(plan, move);
+      if (delta && improves(*delta)) {
+        relocate_.apply(plan, move);
+        return true;
+      }
+      return false;
+    };
+    for (NodeIndex v : neighbours_[static_cast<std::size_t>(u)]) {
+      const int rb = plan.route_of(v);
+      if (rb < 0 || rb == plan.route_of(u)) continue;
+      if (try_move(rb, plan.position_of(v)) || try_move(rb, plan.position_of(v) + 1)) return true;
+    }
+    for (int rb = 0; rb < plan.num_routes(); ++rb) {
+      if (plan.route_size(rb) == 0 && rb != plan.route_of(u) && try_move(rb, 0)) return true;
+    }
+    return false;
+  });
 }
 
 // Each routed target u tries swapping with the route neighbours of its nearest targets w on other
 // routes (so that u lands next to w); the first improving swap is applied.
 bool LocalSearch::exchange_sweep(Plan& plan) const {
-  bool changed = false;
-  bool again = true;
-  while (again) {
-    again = false;
-    for (NodeIndex u : plan.reachable()) {
-      if (out_of_time()) return changed;
-      if (!plan.is_routed(u)) continue;
-      for (NodeIndex w : neighbours_[static_cast<std::size_t>(u)]) {
-        const int rb = plan.route_of(w);
-        if (rb < 0 || rb == plan.route_of(u)) continue;
-        bool moved = false;
-        for (int offset : {-1, 1}) {
-          const Exchange::Move move{plan.route_of(u), plan.position_of(u), rb, plan.position_of(w) + offset};
-          const auto delta = exchange_.evaluate(plan, move);
-          if (delta && improves(*delta)) {
-            exchange_.apply(plan, move);
-            moved = true;
-            break;
-          }
-        }
-        if (moved) {
-          changed = again = true;
-          break;
+  return sweep_routed_targets(plan, [this] { return out_of_time(); }, [&](NodeIndex u) {
+    for (NodeIndex w : neighbours_[static_cast<std::size_t>(u)]) {
+      const int rb = plan.route_of(w);
+      if (rb < 0 || rb == plan.route_of(u)) continue;
+      for (int offset : {-1, 1}) {
+        const Exchange::Move move{plan.route_of(u), plan.position_of(u), rb, plan.position_of(w) + offset};
+        const auto delta = exchange_.evaluate(plan, move);
+        if (delta && improves(*delta)) {
+          exchange_.apply(plan, move);
+          return true;
         }
       }
     }
-  }
-  return changed;
+    return false;
+  });
 }
 
 bool LocalSearch::two_opt_star_sweep(Plan& plan) const {
