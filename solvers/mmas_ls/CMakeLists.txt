@@ -6,7 +6,6 @@ target_sources(uavcover_solvers PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/exchange.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/insert.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/insert_and_shorten.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/operators/operator.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/or_opt.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/relocate.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/replace.cpp

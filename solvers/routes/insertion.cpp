@@ -1,7 +1,5 @@
 #include "solvers/routes/insertion.h"
 
-#include <algorithm>
-
 #include "solvers/flat_index.h"
 #include "solvers/routes/plan.h"
 
@@ -39,29 +37,28 @@ Distance insertion_cost_without(const Plan& plan, int r, int index, int gap, Nod
 Insertion cheapest_insertion_without(const Plan& plan, int r, int index, NodeIndex node) {
   const int size = plan.route_size(r);
   if (size == 1) return {0, insertion_cost_without(plan, r, index, 0, node)};
+  // The loop of insertion_cost_without with the route looked up once: this runs for every
+  // candidate pair that passes the bound.
+  const auto& targets = plan.route(r);
+  const auto reduced_at = [&](int k) -> NodeIndex {
+    if (k < 0) return Instance::start_depot();
+    if (k >= size - 1) return plan.instance().end_depot();
+    return targets[static_cast<std::size_t>(k < index ? k : k + 1)];
+  };
   Insertion best{0, std::numeric_limits<Distance>::infinity()};
   for (int gap = 0; gap < size; ++gap) {
-    const Distance cost = insertion_cost_without(plan, r, index, gap, node);
+    const Distance cost = detour(plan.instance(), reduced_at(gap - 1), node, reduced_at(gap));
     if (cost < best.cost) best = {gap, cost};
   }
   return best;
 }
 
-Distance insertion_bound_without(const Plan& plan, int r, int index, NodeIndex node) {
-  if (plan.route_size(r) == 1) return plan.instance().round_trip(node);
-  const Distance cheapest = plan.cheapest_insertion(r, node).cost;
-  return std::min(cheapest, detour(plan.instance(), plan.node_before(r, index), node, plan.node_after(r, index)));
-}
-
-const Insertion& InsertionCache::get(const Plan& plan, int r, NodeIndex node) {
+const Insertion& InsertionCache::fill(const Plan& plan, int r, NodeIndex node) {
   const int routes = plan.num_routes();
   if (entries_.empty()) entries_.resize(flat_size(plan.instance().num_nodes(), routes));
   Entry& entry = entries_[flat_index(node, r, routes)];
-  const unsigned long long stamp = plan.version(r) + 1;
-  if (entry.stamp != stamp) {
-    entry.insertion = cheapest_insertion(plan.instance(), plan.route(r), node);
-    entry.stamp = stamp;
-  }
+  entry.insertion = cheapest_insertion(plan.instance(), plan.route(r), node);
+  entry.stamp = plan.version(r) + 1;
   return entry.insertion;
 }
 

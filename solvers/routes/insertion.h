@@ -36,7 +36,8 @@ Distance insertion_cost_without(const Plan& plan, int r, int index, int gap, Nod
 Insertion cheapest_insertion_without(const Plan& plan, int r, int index, NodeIndex node);
 // A lower bound on that cost in O(1): the gaps that survive the removal cost at least the full
 // route's cheapest insertion (from the plan's cache), and the one new gap is computed exactly.
-Distance insertion_bound_without(const Plan& plan, int r, int index, NodeIndex node);
+// (Defined in plan.h, inline.)
+inline Distance insertion_bound_without(const Plan& plan, int r, int index, NodeIndex node);
 
 // Per (node, route) of one plan: the cheapest insertion, computed when first asked for and kept
 // while the route is unchanged (each entry remembers the route's version; any edit of a route bumps
@@ -55,14 +56,16 @@ class InsertionCache {
   ~InsertionCache() = default;
 
   // Cheapest insertion of `node` into route r of `plan` as the route stands now. O(1) when the
-  // route has not changed since the last call for this node; O(route size) otherwise.
-  const Insertion& get(const Plan& plan, int r, NodeIndex node);
+  // route has not changed since the last call for this node; O(route size) otherwise. (Defined in
+  // plan.h, inline: the score sweeps ask for it once per candidate pair.)
+  inline const Insertion& get(const Plan& plan, int r, NodeIndex node);
 
  private:
   struct Entry {
     Insertion insertion;
     unsigned long long stamp = 0;  // the route's version + 1 when computed; 0: never
   };
+  const Insertion& fill(const Plan& plan, int r, NodeIndex node);  // the O(route size) part
   std::vector<Entry> entries_;  // node-major: node * routes + route
 };
 

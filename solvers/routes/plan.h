@@ -5,11 +5,13 @@
 // keeps these exact (route lengths are recomputed from the distance matrix after each edit, so no
 // floating-point drift builds up) and bumps the route's version. The output `Solution` is made from
 // it only at the end (to_solution).
+#include <algorithm>
 #include <vector>
 
 #include "models/instance.h"
 #include "models/solution.h"
 #include "models/types.h"
+#include "solvers/flat_index.h"
 #include "solvers/routes/insertion.h"
 
 namespace uavcover::routes {
@@ -122,5 +124,19 @@ class Plan {
 
 // Exact length of start -> targets -> end (0 for no targets).
 Distance path_length(const Instance& instance, const std::vector<NodeIndex>& targets);
+
+inline const Insertion& InsertionCache::get(const Plan& plan, int r, NodeIndex node) {
+  if (!entries_.empty()) {
+    const Entry& entry = entries_[flat_index(node, r, plan.num_routes())];
+    if (entry.stamp == plan.version(r) + 1) return entry.insertion;
+  }
+  return fill(plan, r, node);
+}
+
+inline Distance insertion_bound_without(const Plan& plan, int r, int index, NodeIndex node) {
+  if (plan.route_size(r) == 1) return plan.instance().round_trip(node);
+  const Distance cheapest = plan.cheapest_insertion(r, node).cost;
+  return std::min(cheapest, detour(plan.instance(), plan.node_before(r, index), node, plan.node_after(r, index)));
+}
 
 }  // namespace uavcover::routes

@@ -19,9 +19,14 @@ struct Delta {
   Distance distance = 0.0;
 };
 // More score, or the same score and shorter (beyond the tie tolerance).
-bool improves(const Delta& delta);
+inline bool improves(const Delta& delta) {
+  if (delta.score != 0) return delta.score > 0;
+  return delta.distance < -kDistanceTieTolerance;
+}
 // Delta a is preferred to delta b.
-bool preferred(const Delta& a, const Delta& b);
+inline bool preferred(const Delta& a, const Delta& b) {
+  return is_better(Objective{a.score, a.distance}, Objective{b.score, b.distance});
+}
 
 template <class Operator>
 concept LocalSearchOperator = requires(const Operator& op, const Plan& plan, Plan& edited,
