@@ -1,6 +1,6 @@
-# The route core (its own library, solvers/routes/), then one library for every solver; each
-# solver's subfolder adds its own sources.
+# The route core first: every solver may build on it.
 add_subdirectory(routes)
+# One library for every solver; each solver's subfolder adds its own sources.
 uavcover_library(uavcover_solvers
   SOURCES registry.cpp reachability.cpp
   DEPENDS uavcover_models uavcover_routes nlohmann_json::nlohmann_json Threads::Threads)

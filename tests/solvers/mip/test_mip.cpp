@@ -2,6 +2,7 @@
 // get right on its own (no cuts, coincident targets, broken triangle inequality, deadlines).
 #include <atomic>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "models/random.h"
 #include "solvers/exact_dp/exact_dp_solver.h"
 #include "solvers/mip/mip_solver.h"
+#include "solvers/nn/nn_solver.h"
+#include "solvers/registry.h"
 #include "validation/validator.h"
 #include "tests/solvers/tiny_instance.h"
 
@@ -43,7 +46,7 @@ bool distance_proven(const SolveResult& result) {
 // `method`, when given, receives how phase 2 was proven ("route-enumeration" or "branch-and-cut").
 void expect_matches_oracle(const Instance& instance, const MipParams& params, int trial,
                            std::string* method = nullptr) {
-  const SolveResult mip = run(make_mip_solver(params), instance);
+  const SolveResult mip = run(make_mip_solver(params, mip_warm_start(params)), instance);
   const SolveResult dp = run(make_exact_dp_solver({}), instance);
   const ValidationReport report = validate(instance, mip.solution);
   ASSERT_TRUE(report.ok()) << "trial " << trial << ": " << report.summary();
@@ -123,7 +126,7 @@ TEST(Mip, CoincidentTargetsCannotFormAFreeCycle) {
     const Instance instance = make_instance(spec);
     expect_matches_oracle(instance, bare, 0);
     expect_matches_oracle(instance, MipParams{}, 1);
-    const SolveResult result = run(make_mip_solver(bare), instance);
+    const SolveResult result = run(make_mip_solver(bare, mip_warm_start(bare)), instance);
     EXPECT_EQ(objective(instance, result.solution).score, 2);
   }
 }
@@ -132,7 +135,7 @@ TEST(Mip, BrokenTriangleInequalityIsHandled) {
   // Raw depot distances would drop target 2 (round trip 20); the shortest-path bounds must keep it.
   const Instance instance = testing::shortcut_instance(1, 4.0);
   expect_matches_oracle(instance, MipParams{}, 0);
-  const SolveResult all = run(make_mip_solver({}), instance);
+  const SolveResult all = run(make_mip_solver({}, mip_warm_start({})), instance);
   EXPECT_EQ(objective(instance, all.solution).score, 3);
   expect_matches_oracle(instance.with_fleet(1, 3.0), MipParams{}, 1);
   expect_matches_oracle(instance.with_fleet(2, 3.0), MipParams{}, 2);
@@ -143,7 +146,7 @@ TEST(Mip, NothingReachable) {
   spec.targets = {{10.0, 0.0}, {0.0, 10.0}};
   spec.scores = {1, 1};
   spec.range = 5.0;
-  const SolveResult result = run(make_mip_solver({}), make_instance(spec));
+  const SolveResult result = run(make_mip_solver({}, mip_warm_start({})), make_instance(spec));
   EXPECT_TRUE(result.solution.routes.empty());
   EXPECT_TRUE(result.stats.optimal);
   EXPECT_EQ(result.stats.bound.value_or(-1.0), 0.0);
@@ -154,7 +157,7 @@ TEST(Mip, ExpiredDeadlineStillReturnsAFeasibleSolution) {
   Spec spec = random_spec(rng, 10);
   spec.uavs = 2;
   const Instance instance = make_instance(spec);
-  const SolveResult result = run(make_mip_solver({}), instance, 1e-9);
+  const SolveResult result = run(make_mip_solver({}, mip_warm_start({})), instance, 1e-9);
   EXPECT_TRUE(validate(instance, result.solution).ok());
   EXPECT_TRUE(result.stats.interrupted);
   ASSERT_TRUE(result.stats.bound.has_value());
@@ -172,7 +175,7 @@ TEST(Mip, ExpiredDeadlineStopsInPreprocessingWithTheTrivialBound) {
   const std::atomic<bool> stop{true};
   SolveContext context;
   context.deadline = Deadline(0.0, &stop);
-  const SolveResult result = make_mip_solver({})->solve(instance, context);
+  const SolveResult result = make_mip_solver({}, mip_warm_start({}))->solve(instance, context);
   EXPECT_TRUE(validate(instance, result.solution).ok());
   EXPECT_TRUE(result.stats.interrupted);
   EXPECT_FALSE(result.stats.optimal);
@@ -193,7 +196,7 @@ TEST(Mip, TinyLimitsGiveValidAnswersAndBounds) {
     const Score optimum = objective(instance, run(make_exact_dp_solver({}), instance).solution).score;
     for (const double limit : {1e-6, 1e-4, 1e-3, 3e-3, 1e-2, 3e-2}) {
       SCOPED_TRACE("trial " + std::to_string(trial) + " limit " + std::to_string(limit));
-      const SolveResult result = run(make_mip_solver({}), instance, limit);
+      const SolveResult result = run(make_mip_solver({}, mip_warm_start({})), instance, limit);
       const ValidationReport report = validate(instance, result.solution);
       EXPECT_TRUE(report.ok()) << report.summary();
       ASSERT_TRUE(result.stats.bound.has_value());
@@ -214,7 +217,7 @@ TEST(Mip, ScoreOnlyWhenTheDistancePhaseIsOff) {
   for (int trial = 0; trial < 6; ++trial) {
     const Instance instance = make_instance(random_spec(rng, 8));
     expect_matches_oracle(instance, params, trial);
-    const SolveResult result = run(make_mip_solver(params), instance);
+    const SolveResult result = run(make_mip_solver(params, mip_warm_start(params)), instance);
     EXPECT_FALSE(result.stats.details["phase"]["distance"].value("ran", true));
   }
 }
@@ -222,8 +225,8 @@ TEST(Mip, ScoreOnlyWhenTheDistancePhaseIsOff) {
 TEST(Mip, SameInputSameAnswer) {
   Rng rng(3);
   const Instance instance = make_instance(random_spec(rng, 10));
-  const SolveResult first = run(make_mip_solver({}), instance);
-  const SolveResult second = run(make_mip_solver({}), instance);
+  const SolveResult first = run(make_mip_solver({}, mip_warm_start({})), instance);
+  const SolveResult second = run(make_mip_solver({}, mip_warm_start({})), instance);
   ASSERT_EQ(first.solution.routes.size(), second.solution.routes.size());
   for (std::size_t r = 0; r < first.solution.routes.size(); ++r) {
     EXPECT_EQ(first.solution.routes[r].targets, second.solution.routes[r].targets);
@@ -237,7 +240,7 @@ TEST(Mip, ReportsDetails) {
   const Instance instance = make_instance(spec);
   MipParams arc_model_only;
   arc_model_only.route_bound = false;
-  const SolveResult result = run(make_mip_solver(arc_model_only), instance);
+  const SolveResult result = run(make_mip_solver(arc_model_only, mip_warm_start(arc_model_only)), instance);
   const nlohmann::json& details = result.stats.details;
   for (const char* key : {"bound", "optimal", "gap", "nodes", "cuts", "phase", "root_lp_bound"}) {
     EXPECT_TRUE(details.contains(key)) << key;
@@ -249,7 +252,7 @@ TEST(Mip, ReportsDetails) {
   // The root LP bound is a relaxation: never below the proven optimum.
   EXPECT_GE(details["root_lp_bound"].get<double>() + 1e-6, details["bound"].get<double>());
 
-  const SolveResult with_routes = run(make_mip_solver({}), instance);
+  const SolveResult with_routes = run(make_mip_solver({}, mip_warm_start({})), instance);
   const nlohmann::json& route_bound = with_routes.stats.details["route_bound"];
   for (const char* key : {"bound", "converged", "elementary", "lp_value", "rounds", "columns", "labels", "time_s"}) {
     EXPECT_TRUE(route_bound.contains(key)) << key;
@@ -260,17 +263,83 @@ TEST(Mip, ReportsDetails) {
   EXPECT_EQ(with_routes.stats.bound, result.stats.bound);
 }
 
+TEST(Mip, DetailsHoldOnlyTheDocumentedKeys) {
+  // The keys mip_solver.h and docs/mip.md list; a key written anywhere else fails here.
+  const std::set<std::string> documented = {
+      "step_times_s", "stopped_in", "reachable_targets", "arcs", "conflict_pairs", "warm_start", "route_bound",
+      "route_bound_below_start", "route_enumeration", "route_bound_cap", "distance_route_bound",
+      "distance_bound_enumeration", "route_bound_distance_phase", "distance_enumeration", "bound", "optimal", "gap",
+      "nodes", "cuts", "separation_calls", "rejected_incumbents", "root_lp_bound", "phase", "repaired"};
+  MipParams defaults;
+  MipParams arc_model_only;
+  arc_model_only.route_bound = false;
+  MipParams no_enumeration;
+  no_enumeration.route_enumeration = false;
+  MipParams cold;
+  cold.warm_start = false;
+  MipParams score_only;
+  score_only.distance_phase = false;
+  std::set<std::string> seen;
+  Rng rng(31);
+  for (int trial = 0; trial < 6; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 5 + trial));
+    for (const MipParams& params : {defaults, arc_model_only, no_enumeration, cold, score_only}) {
+      for (const double limit : {0.0, 1e-9}) {
+        const SolveResult result = run(make_mip_solver(params, mip_warm_start(params)), instance, limit);
+        for (const auto& [key, value] : result.stats.details.items()) {
+          EXPECT_TRUE(documented.count(key) == 1) << "undocumented details key " << key;
+          seen.insert(key);
+        }
+      }
+    }
+  }
+  // The runs reach most stages: the keys every finished run writes and those of each stage.
+  for (const char* key : {"step_times_s", "stopped_in", "warm_start", "route_bound", "route_bound_cap",
+                          "distance_route_bound", "phase", "root_lp_bound"}) {
+    EXPECT_TRUE(seen.count(key) == 1) << key;
+  }
+}
+
+TEST(Mip, TheWarmStartHeuristicIsTheOneGivenAtConstruction) {
+  Rng rng(12);
+  Spec spec = random_spec(rng, 9);
+  spec.uavs = 2;
+  const Instance instance = make_instance(spec);
+  const SolveResult oracle = run(make_exact_dp_solver({}), instance);
+  int calls = 0;
+  Seed seen_seed = 0;
+  WarmStartHeuristic given{"oracle", [&](const Instance&, SolveContext& context) {
+                             ++calls;
+                             seen_seed = context.seed;
+                             return oracle.solution;
+                           }};
+  MipParams params;
+  params.warm_start_solver = "mmas-ls";  // the parameter names one; the injected one is run
+  const SolveResult result = run(make_mip_solver(params, given), instance);
+  EXPECT_EQ(calls, 1);
+  EXPECT_NE(seen_seed, SolveContext{}.seed);  // a seed of its own, derived from the run's
+  ASSERT_TRUE(result.stats.optimal);
+  // The better of NN and the given heuristic's solution is the warm start.
+  const bool oracle_wins =
+      is_better(objective(instance, oracle.solution), objective(instance, nearest_neighbour_routes(instance)));
+  EXPECT_EQ(result.stats.details["warm_start"]["source"], oracle_wins ? "oracle" : "nn");
+  // Without one, NN alone.
+  const SolveResult nn_only = run(make_mip_solver(params, WarmStartHeuristic{}), instance);
+  EXPECT_EQ(nn_only.stats.details["warm_start"]["source"], "nn");
+  EXPECT_EQ(objective(instance, nn_only.solution).score, objective(instance, result.solution).score);
+}
+
 TEST(Mip, RejectsBadParameters) {
   MipParams params;
   params.warm_start_iterations = -1;
-  EXPECT_THROW(make_mip_solver(params), std::invalid_argument);
+  EXPECT_THROW(make_mip_solver(params, mip_warm_start(params)), std::invalid_argument);
   MipParams unknown_heuristic;
   unknown_heuristic.warm_start_solver = "vroom";
-  EXPECT_THROW(make_mip_solver(unknown_heuristic), std::invalid_argument);
+  EXPECT_THROW(make_mip_solver(unknown_heuristic, mip_warm_start(unknown_heuristic)), std::invalid_argument);
   for (const double share : {0.0, -0.5, 1.5}) {
     MipParams bad_share;
     bad_share.route_bound_share = share;
-    EXPECT_THROW(make_mip_solver(bad_share), std::invalid_argument) << share;
+    EXPECT_THROW(make_mip_solver(bad_share, mip_warm_start(bad_share)), std::invalid_argument) << share;
   }
 }
 
@@ -283,7 +352,7 @@ TEST(Mip, EveryWarmStartGivesTheSameOptimum) {
   for (const char* heuristic : {"nn", "mmas", "mmas-ls"}) {
     MipParams params;
     params.warm_start_solver = heuristic;
-    const SolveResult result = run(make_mip_solver(params), instance);
+    const SolveResult result = run(make_mip_solver(params, mip_warm_start(params)), instance);
     ASSERT_TRUE(result.stats.optimal) << heuristic;
     const std::string source = result.stats.details["warm_start"]["source"].get<std::string>();
     // The heuristic's solution is used only when it beats NN's.
