@@ -199,8 +199,6 @@ std::optional<WarmStartReport> ProofPipeline::warm_start() {
   if (heuristic_.solve && !context_.deadline.expired()) {
     SolveContext sub;
     sub.seed = Rng::derive(context_.seed, 0x6d6970 /* "mip" */).next();
-    Rng sub_rng(sub.seed);
-    sub.rng = &sub_rng;
     sub.deadline = share_of_time_left(context_.deadline, kWarmStartShare);
     sub.threads = context_.threads;
     Solution found = heuristic_.solve(instance_, sub);

@@ -1,5 +1,9 @@
-# The route core shared by the solvers: the set-packing model over route columns and the CBC run
-# it is solved with (docs/architecture.md, "solvers/routes/").
+# The route core shared by the solvers: Plan and its insertion cache, the set-packing model over
+# route columns and the CBC run it is solved with (docs/architecture.md, "solvers/routes/").
 uavcover_library(uavcover_routes
-  SOURCES route_model.cpp cbc_run.cpp
+  SOURCES
+    cbc_run.cpp
+    insertion.cpp
+    plan.cpp
+    route_model.cpp
   DEPENDS uavcover_models PkgConfig::COIN)
