@@ -21,6 +21,7 @@ include(UavcoverTargets)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+find_package(nanoflann 1.4 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 # Debian's CBC ships pkg-config files only, no CMake package.

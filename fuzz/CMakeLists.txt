@@ -22,6 +22,7 @@ get_filename_component(repository "${PROJECT_SOURCE_DIR}/.." ABSOLUTE)
 set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
 add_library(uavcover_fuzzed STATIC
+  ${repository}/models/distance_rule.cpp
   ${repository}/models/instance.cpp
   ${repository}/models/solution.cpp
   ${repository}/instances/text_input.cpp

@@ -18,7 +18,7 @@ namespace uavcover::fuzz {
 
 // Properties every instance a reader accepts must have; a violation aborts (a finding).
 inline void check_accepted(const Instance& instance) {
-  if (instance.num_nodes() < 2 || instance.num_nodes() > kMaxInstanceNodes) std::abort();
+  if (instance.num_nodes() < 2 || !instance_size_problem(instance.num_nodes(), instance.explicit_distances()).empty()) std::abort();
   if (!std::isfinite(instance.critical_distance()) || instance.total_score() > kMaxTotalScore) std::abort();
   for (NodeIndex i = 0; i < instance.num_nodes(); ++i) {
     for (NodeIndex j = 0; j < instance.num_nodes(); ++j) {

@@ -49,7 +49,7 @@ void read_header_line(const Line& line, const std::string& file, Header& header)
     if (rows < 2) {
       throw InputError(file, line.number, "node count n must be at least 2 (both depots), got " + std::to_string(rows));
     }
-    if (const std::string problem = node_count_problem(rows); !problem.empty()) {
+    if (const std::string problem = instance_size_problem(rows, false); !problem.empty()) {
       throw InputError(file, line.number, "node count n " + std::to_string(rows) + ": " + problem);
     }
     header.rows = rows;

@@ -27,15 +27,23 @@ DistanceConvention parse_distance_convention(std::string_view text) {
                               std::string(text) + "'");
 }
 
-Distance rounded_distance(Distance real_distance, DistanceConvention convention) {
+namespace {
+
+DistanceRounding rounding_of(DistanceConvention convention) {
   switch (convention) {
-    case DistanceConvention::nint: return std::floor(real_distance + 0.5);
-    case DistanceConvention::floor: return std::floor(real_distance);
-    case DistanceConvention::ceil: return std::ceil(real_distance);
+    case DistanceConvention::nint: return DistanceRounding::nint;
+    case DistanceConvention::floor: return DistanceRounding::floor;
+    case DistanceConvention::ceil: return DistanceRounding::ceil;
     case DistanceConvention::real:
     case DistanceConvention::tsplib: break;
   }
-  return real_distance;
+  return DistanceRounding::none;
+}
+
+}  // namespace
+
+Distance rounded_distance(Distance real_distance, DistanceConvention convention) {
+  return round_distance(real_distance, rounding_of(convention));
 }
 
 Instance with_rounded_distances(const Instance& instance, DistanceConvention convention) {
@@ -48,15 +56,19 @@ Instance with_rounded_distances(const Instance& instance, DistanceConvention con
                                 (instance.source_path().empty() ? instance.name() : instance.source_path()) +
                                 " (an explicit distance matrix is used as given)");
   }
-  DistanceMatrix rounded = instance.distances();
-  for (Eigen::Index i = 0; i < rounded.rows(); ++i) {
-    for (Eigen::Index j = 0; j < rounded.cols(); ++j) rounded(i, j) = rounded_distance(rounded(i, j), convention);
+  if (instance.explicit_distances()) {
+    throw std::invalid_argument("--distances " + to_string(convention) + " applies to a distance rule on coordinates, "
+                                "not to the explicit matrix of " +
+                                (instance.source_path().empty() ? instance.name() : instance.source_path()));
   }
+  DistanceRule rule = instance.distance_rule();
+  // An integer rule (TSPLIB's own) stays as it is: rounding an integer changes nothing.
+  if (rule.rounding == DistanceRounding::none) rule.rounding = rounding_of(convention);
   InstanceBuilder builder;
   builder.name(instance.name()).source_path(instance.source_path()).format(instance.format());
   for (NodeIndex node = 0; node < instance.num_nodes(); ++node)
     builder.add_node(instance.source_id(node), instance.coordinates(node), instance.score(node));
-  builder.distances(std::move(rounded)).fleet(instance.uavs(), instance.flight_range());
+  builder.distance_rule(rule).fleet(instance.uavs(), instance.flight_range());
   builder.closed_tours(instance.closed_tours());
   return builder.build();
 }

@@ -27,7 +27,7 @@ std::vector<std::string> distance_convention_names();
 Distance rounded_distance(Distance real_distance, DistanceConvention convention);
 
 // The same instance with every distance rounded by `convention` (nint, floor or ceil); the critical
-// distance and the closed-tour test follow the rounded matrix. Throws std::invalid_argument when
+// distance and the closed-tour test follow the rounded rule. Throws std::invalid_argument when
 // the instance has no coordinates (an explicit matrix is taken as given) or for tsplib, which only
 // the TSPLIB reader can apply.
 Instance with_rounded_distances(const Instance& instance, DistanceConvention convention);

@@ -45,15 +45,20 @@ Instance subsample(const Instance& instance, int count, Seed seed) {
       builder.add_node(instance.source_id(node), instance.score(node));
     }
   }
-  // Distances are copied, not recomputed, so rounded and explicit distances survive.
-  const auto n = static_cast<Eigen::Index>(kept.size());
-  DistanceMatrix distances(n, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      distances(i, j) = instance.distance(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(j)]);
+  if (instance.explicit_distances()) {
+    // Distances are copied from the matrix, so rounded and explicit distances survive.
+    const auto n = static_cast<Eigen::Index>(kept.size());
+    DistanceMatrix distances(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        distances(i, j) = instance.distance(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(j)]);
+      }
     }
+    builder.distances(std::move(distances));
+  } else {
+    // The same rule on the same coordinates gives the same distances (the depots stay first and last).
+    builder.distance_rule(instance.distance_rule());
   }
-  builder.distances(std::move(distances));
   return std::move(builder).build();
 }
 

@@ -168,20 +168,13 @@ class TsplibParser {
         if (node.id != base_id) nodes.push_back(node);
       }
       nodes.push_back(*found);
-      const auto n = static_cast<Eigen::Index>(nodes.size());
-      DistanceMatrix distances = DistanceMatrix::Zero(n, n);
-      for (Eigen::Index i = 0; i < n; ++i) {
-        for (Eigen::Index j = 0; j < n; ++j) {
-          const CoordinateNode& a = nodes[static_cast<std::size_t>(i)];
-          const CoordinateNode& b = nodes[static_cast<std::size_t>(j)];
-          if (a.id != b.id) distances(i, j) = tsplib_distance(*metric_, a.where, b.where, tsplib_distances);
-        }
-      }
       for (std::size_t k = 0; k < nodes.size(); ++k) {
         const bool depot = k == 0 || k + 1 == nodes.size();
         builder.add_node(nodes[k].id, nodes[k].where, depot ? 0 : 1);
       }
-      builder.distances(std::move(distances));
+      // Distinct targets have distinct ids; the only nodes sharing one are the two depots (the
+      // base, listed twice), at distance 0 whatever the rule.
+      builder.distance_rule(tsplib_rule(*metric_, tsplib_distances));
     } else {
       if (base_id < 1 || base_id > *dimension_) fail(weight_section_line_, base_hint + " is not in the file");
       const Eigen::Index n = *dimension_;
@@ -226,16 +219,14 @@ class TsplibParser {
       once(dimension_line_);
       const std::int64_t dimension = text::parse_integer(keyword.value, Where{file_, line}, "DIMENSION");
       if (dimension < 1) fail(line, "DIMENSION must be at least 1, got " + std::to_string(dimension));
-      // The base is listed twice (start and end depot), so the instance has one node more.
-      if (const std::string problem = node_count_problem(dimension + 1); !problem.empty()) {
-        fail(line, "DIMENSION " + std::to_string(dimension) + ": " + problem);
-      }
       dimension_ = dimension;
+      check_size(line);
     } else if (keyword.key == "EDGE_WEIGHT_TYPE") {
       once(type_line_);
       type_name_ = value;
       if (value == "EXPLICIT") {
         explicit_weights_ = true;
+        check_size(line);
         return;
       }
       for (const CoordinateType& type : kCoordinateTypes) {
@@ -267,6 +258,16 @@ class TsplibParser {
       }
     }
     // NAME, COMMENT, DISPLAY_DATA_TYPE, NODE_COORD_TYPE, CAPACITY, ... carry nothing we use.
+  }
+
+  // Refuses a DIMENSION beyond the memory limit before anything is read; an explicit matrix is
+  // judged once both DIMENSION and EDGE_WEIGHT_TYPE: EXPLICIT are known, at the later one's line.
+  void check_size(int line) const {
+    if (!dimension_) return;
+    // The base is listed twice (start and end depot), so the instance has one node more.
+    if (const std::string problem = instance_size_problem(*dimension_ + 1, explicit_weights_); !problem.empty()) {
+      fail(line, "DIMENSION " + std::to_string(*dimension_) + ": " + problem);
+    }
   }
 
   void read_section(const std::string& key, int line) {
@@ -401,50 +402,32 @@ class TsplibParser {
   int display_section_line_ = 0;
 };
 
-// TSPLIB's GEO conversion of DDD.MM (degrees.minutes) to radians, with TSPLIB's value of pi. The
-// degrees are truncated, as in the reference implementations whose tour lengths match the
-// published optima.
-double geo_radians(double ddd_mm) {
-  constexpr double kTsplibPi = 3.141592;
-  const double degrees = std::trunc(ddd_mm);
-  const double minutes = ddd_mm - degrees;
-  return kTsplibPi * (degrees + 5.0 * minutes / 3.0) / 180.0;
-}
-
 }  // namespace
 
-Distance tsplib_distance(TsplibMetric metric, Point a, Point b, bool rounded) {
-  const double dx = a.x - b.x;
-  const double dy = a.y - b.y;
+DistanceRule tsplib_rule(TsplibMetric metric, bool rounded) {
+  DistanceRule rule;
+  rule.zero_between_depots = true;
   switch (metric) {
-    case TsplibMetric::euc_2d: {
-      const double d = std::hypot(dx, dy);
-      return rounded ? std::floor(d + 0.5) : d;
-    }
-    case TsplibMetric::ceil_2d: {
-      const double d = std::hypot(dx, dy);
-      return rounded ? std::ceil(d) : d;
-    }
-    case TsplibMetric::att: {
-      const double r = std::sqrt((dx * dx + dy * dy) / 10.0);
-      if (!rounded) return r;
-      const double t = std::floor(r + 0.5);
-      return t < r ? t + 1.0 : t;
-    }
-    case TsplibMetric::geo: {
-      constexpr double kEarthRadius = 6378.388;
-      const double latitude_a = geo_radians(a.x), longitude_a = geo_radians(a.y);
-      const double latitude_b = geo_radians(b.x), longitude_b = geo_radians(b.y);
-      const double q1 = std::cos(longitude_a - longitude_b);
-      const double q2 = std::cos(latitude_a - latitude_b);
-      const double q3 = std::cos(latitude_a + latitude_b);
-      // Rounding can push the cosine a hair outside [-1, 1], where acos is NaN.
-      const double cosine = std::clamp(0.5 * ((1.0 + q1) * q2 - (1.0 - q1) * q3), -1.0, 1.0);
-      const double d = kEarthRadius * std::acos(cosine);
-      return rounded ? std::floor(d + 1.0) : d;
-    }
+    case TsplibMetric::euc_2d:
+      rule.rounding = rounded ? DistanceRounding::nint : DistanceRounding::none;
+      break;
+    case TsplibMetric::ceil_2d:
+      rule.rounding = rounded ? DistanceRounding::ceil : DistanceRounding::none;
+      break;
+    case TsplibMetric::att:
+      rule.metric = CoordinateMetric::att;
+      rule.rounding = rounded ? DistanceRounding::att_up : DistanceRounding::none;
+      break;
+    case TsplibMetric::geo:
+      rule.metric = CoordinateMetric::geo;
+      rule.rounding = rounded ? DistanceRounding::geo_truncate : DistanceRounding::none;
+      break;
   }
-  return 0.0;
+  return rule;
+}
+
+Distance tsplib_distance(TsplibMetric metric, Point a, Point b, bool rounded) {
+  return tsplib_rule(metric, rounded).between(a, b);
 }
 
 bool looks_like_tsplib(std::string_view content) {

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "instances/loader.h"
+#include "models/distance_rule.h"
 #include "models/types.h"
 
 namespace uavcover {
@@ -17,6 +18,9 @@ enum class TsplibMetric { euc_2d, ceil_2d, att, geo };
 // without its final truncation for GEO); with `rounded` true, TSPLIB's integer distance (nint,
 // ceil, ATT's +1 rule, GEO's (int)(d + 1.0)). GEO points are (latitude, longitude) in DDD.MM.
 Distance tsplib_distance(TsplibMetric metric, Point a, Point b, bool rounded);
+// The same as a rule the instance evaluates on demand; the two depots (the base, listed twice) are
+// at distance 0.
+DistanceRule tsplib_rule(TsplibMetric metric, bool rounded);
 
 // True when the first non-blank line of `content` is a TSPLIB keyword line ("NAME: ...",
 // "DIMENSION : 5", "NODE_COORD_SECTION", ...).

@@ -1,3 +1,3 @@
 uavcover_library(uavcover_models
-  SOURCES instance.cpp solution.cpp
+  SOURCES distance_rule.cpp instance.cpp solution.cpp
   DEPENDS Eigen3::Eigen)

@@ -52,33 +52,58 @@ Instance Instance::with_fleet(int uavs, Distance flight_range) && {
   return std::move(*this);
 }
 
-std::string node_count_problem(std::int64_t nodes) {
-  if (nodes <= kMaxInstanceNodes) return {};
-  const double gib = 8.0 * static_cast<double>(nodes) * static_cast<double>(nodes) / double(1 << 30);
-  char needed[32];
-  std::snprintf(needed, sizeof needed, "%.1f", gib);
-  return std::to_string(nodes) + " nodes need a " + std::to_string(nodes) + " x " + std::to_string(nodes) +
-         " distance matrix of " + needed + " GiB, above the limit of " + std::to_string(kMaxInstanceNodes) +
-         " nodes (2 GiB): use an instance with fewer nodes";
+namespace {
+
+std::string gib_text(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f GiB", bytes / double(1ull << 30));
+  return text;
+}
+
+}  // namespace
+
+double dense_matrix_bytes(std::int64_t nodes) {
+  return 8.0 * static_cast<double>(nodes) * static_cast<double>(nodes);
+}
+
+std::string instance_size_problem(std::int64_t nodes, bool explicit_matrix) {
+  // Node indices are 32-bit; far below that the memory limit applies anyway.
+  const double bytes = explicit_matrix ? 2.0 * dense_matrix_bytes(nodes)
+                                       : kBytesPerCoordinateNode * static_cast<double>(nodes);
+  if (bytes <= kInstanceMemoryLimitBytes) return {};
+  const std::string n = std::to_string(nodes);
+  if (explicit_matrix) {
+    return n + " nodes with an explicit " + n + " x " + n + " distance matrix need about " + gib_text(bytes) +
+           " to read, above the " + gib_text(kInstanceMemoryLimitBytes) +
+           " limit: use an instance with fewer nodes, or coordinates";
+  }
+  return n + " nodes need about " + gib_text(bytes) + " to read, above the " + gib_text(kInstanceMemoryLimitBytes) +
+         " limit: use an instance with fewer nodes";
+}
+
+DistanceMatrix Instance::dense_distances() const {
+  const double bytes = dense_matrix_bytes(num_nodes());
+  if (bytes > kDenseMatrixLimitBytes) {
+    const std::string n = std::to_string(num_nodes());
+    throw std::invalid_argument("a dense " + n + " x " + n + " distance matrix for '" + name_ + "' needs " +
+                                gib_text(bytes) + ", above the " + gib_text(kDenseMatrixLimitBytes) +
+                                " limit (16384 nodes): use --subsample or a solver that needs no matrix (nn)");
+  }
+  if (matrix_) return *matrix_;
+  const auto n = static_cast<Eigen::Index>(num_nodes());
+  DistanceMatrix matrix(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    for (Eigen::Index j = 0; j < n; ++j) {
+      matrix(i, j) = rule_distance(static_cast<NodeIndex>(i), static_cast<NodeIndex>(j));
+    }
+  }
+  return matrix;
 }
 
 Instance Instance::renamed(std::string name) const {
   Instance copy = *this;
   copy.name_ = std::move(name);
   return copy;
-}
-
-DistanceMatrix euclidean_distances(const std::vector<Point>& points) {
-  const auto n = static_cast<Eigen::Index>(points.size());
-  DistanceMatrix matrix(n, n);
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const Point& a = points[static_cast<std::size_t>(i)];
-      const Point& b = points[static_cast<std::size_t>(j)];
-      matrix(i, j) = std::hypot(a.x - b.x, a.y - b.y);
-    }
-  }
-  return matrix;
 }
 
 InstanceBuilder& InstanceBuilder::name(std::string value) {
@@ -115,6 +140,10 @@ InstanceBuilder& InstanceBuilder::distances(DistanceMatrix matrix) {
   distances_ = std::move(matrix);
   return *this;
 }
+InstanceBuilder& InstanceBuilder::distance_rule(DistanceRule rule) {
+  rule_ = rule;
+  return *this;
+}
 InstanceBuilder& InstanceBuilder::fleet(int uavs, Distance flight_range) {
   uavs_ = uavs;
   flight_range_ = flight_range;
@@ -135,7 +164,9 @@ Instance InstanceBuilder::build() && { return build_from(distances_); }
 Instance InstanceBuilder::build_from(std::optional<DistanceMatrix>& distances) const {
   const std::size_t nodes = source_ids_.size();
   if (nodes < 2) throw std::invalid_argument("an instance needs a start and an end depot");
-  if (const std::string problem = node_count_problem(static_cast<std::int64_t>(nodes)); !problem.empty()) {
+  const bool explicit_matrix = distances.has_value();
+  if (const std::string problem = instance_size_problem(static_cast<std::int64_t>(nodes), explicit_matrix);
+      !problem.empty()) {
     throw std::invalid_argument(problem);
   }
   check_fleet(uavs_, flight_range_);
@@ -154,30 +185,34 @@ Instance InstanceBuilder::build_from(std::optional<DistanceMatrix>& distances) c
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) {
         throw std::invalid_argument("coordinates must be finite numbers");
       }
+      // Distances on demand are not checked one by one: bounded coordinates keep every one finite.
+      if (std::abs(p.x) > kMaxCoordinate || std::abs(p.y) > kMaxCoordinate) {
+        throw std::invalid_argument("coordinates must be within +-1e150, got (" + std::to_string(p.x) + ", " +
+                                    std::to_string(p.y) + ")");
+      }
     }
     instance.coordinates_ = coordinates_;
   }
-  if (distances) {
-    instance.distances_ = std::move(*distances);
-  } else if (with_coordinates_) {
-    instance.distances_ = euclidean_distances(coordinates_);
-  } else {
-    throw std::invalid_argument("an instance without coordinates needs a distance matrix");
-  }
-
   const auto n = static_cast<Eigen::Index>(nodes);
-  if (instance.distances_.rows() != n || instance.distances_.cols() != n) {
-    throw std::invalid_argument("distance matrix is " + std::to_string(instance.distances_.rows()) +
-                                "x" + std::to_string(instance.distances_.cols()) + " for " +
-                                std::to_string(nodes) + " nodes");
-  }
-  for (Eigen::Index i = 0; i < n; ++i) {
-    for (Eigen::Index j = 0; j < n; ++j) {
-      const Distance d = instance.distances_(i, j);
-      if (!std::isfinite(d) || d < 0.0) {
-        throw std::invalid_argument("distances must be finite and non-negative");
+  if (distances) {
+    if (distances->rows() != n || distances->cols() != n) {
+      throw std::invalid_argument("distance matrix is " + std::to_string(distances->rows()) + "x" +
+                                  std::to_string(distances->cols()) + " for " + std::to_string(nodes) + " nodes");
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        const Distance d = (*distances)(i, j);
+        if (!std::isfinite(d) || d < 0.0) {
+          throw std::invalid_argument("distances must be finite and non-negative");
+        }
       }
     }
+    instance.matrix_ = std::make_shared<const DistanceMatrix>(std::move(*distances));
+  } else if (with_coordinates_) {
+    instance.rule_ = rule_;
+    if (n <= kKeptMatrixNodes) instance.matrix_ = std::make_shared<const DistanceMatrix>(instance.dense_distances());
+  } else {
+    throw std::invalid_argument("an instance without coordinates needs a distance matrix");
   }
 
   std::unordered_set<SourceId> seen;
@@ -199,8 +234,9 @@ Instance InstanceBuilder::build_from(std::optional<DistanceMatrix>& distances) c
     throw std::invalid_argument("depots must have score 0");
   }
 
+  const auto last = static_cast<NodeIndex>(nodes - 1);
   instance.closed_tours_ =
-      closed_tours_.value_or(instance.distances_(0, n - 1) == 0.0 && instance.distances_(n - 1, 0) == 0.0);
+      closed_tours_.value_or(instance.distance(0, last) == 0.0 && instance.distance(last, 0) == 0.0);
 
   instance.critical_distance_ = 0.0;
   for (NodeIndex node = instance.first_target(); node <= instance.last_target(); ++node) {

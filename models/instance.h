@@ -1,13 +1,20 @@
 #pragma once
 // The problem instance: depots, targets, distances and the fleet. Immutable once built; every
 // invariant is checked once, in InstanceBuilder::build().
+//
+// Distances come from one of two places behind the same distance(i, j): a coordinate instance keeps
+// its coordinates and a DistanceRule and computes each distance on demand (O(n) memory), an
+// explicit instance keeps its n x n matrix. Small coordinate instances also keep the matrix the
+// rule gives, so the solvers' inner loops read a table there, as they always did.
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "models/distance_rule.h"
 #include "models/types.h"
 
 namespace uavcover {
@@ -46,8 +53,19 @@ class Instance {
   // The target with this source id, if there is one (depots are not targets).
   std::optional<NodeIndex> target_with_source_id(SourceId id) const;
 
-  Distance distance(NodeIndex from, NodeIndex to) const { return distances_(from, to); }
-  const DistanceMatrix& distances() const { return distances_; }
+  Distance distance(NodeIndex from, NodeIndex to) const {
+    if (matrix_) return (*matrix_)(from, to);
+    return rule_distance(from, to);
+  }
+  // True when the distances are an explicit matrix (from the file or the builder), not a rule on
+  // coordinates.
+  bool explicit_distances() const { return !rule_; }
+  // The rule on coordinates; only when !explicit_distances().
+  const DistanceRule& distance_rule() const { return *rule_; }
+  // Every distance as a dense n x n matrix, for code that wants a table (the exact MIP, MMAS): a
+  // copy of the kept matrix, or the rule evaluated n² times. Throws std::invalid_argument, with
+  // the memory it would take, above kDenseMatrixLimitBytes.
+  DistanceMatrix dense_distances() const;
 
   int uavs() const { return uavs_; }
   Distance flight_range() const { return flight_range_; }
@@ -62,8 +80,8 @@ class Instance {
   // Targets whose round trip fits the flight range: no solution can visit any other.
   std::vector<NodeIndex> reachable_targets() const;
 
-  // The same instance with another fleet; checks the fleet like build() does. The rvalue form
-  // moves the distance matrix instead of copying it.
+  // The same instance with another fleet; checks the fleet like build() does. Copies share the
+  // distance matrix (it is immutable).
   Instance with_fleet(int uavs, Distance flight_range) const&;
   Instance with_fleet(int uavs, Distance flight_range) &&;
   // The same instance under another name.
@@ -72,6 +90,13 @@ class Instance {
  private:
   friend class InstanceBuilder;
   Instance() = default;
+  Distance rule_distance(NodeIndex from, NodeIndex to) const {
+    if (from == to) return 0.0;
+    if (rule_->zero_between_depots && (from == 0 || from == end_depot()) && (to == 0 || to == end_depot())) {
+      return 0.0;
+    }
+    return rule_->between(coordinates_[static_cast<std::size_t>(from)], coordinates_[static_cast<std::size_t>(to)]);
+  }
 
   std::string name_;
   std::string source_path_;
@@ -79,7 +104,8 @@ class Instance {
   std::vector<Point> coordinates_;
   std::vector<Score> scores_;
   std::vector<SourceId> source_ids_;
-  DistanceMatrix distances_;
+  std::optional<DistanceRule> rule_;                 // coordinate instances
+  std::shared_ptr<const DistanceMatrix> matrix_;     // explicit instances, small coordinate ones
   int uavs_ = 1;
   Distance flight_range_ = 0.0;
   bool closed_tours_ = true;
@@ -95,11 +121,13 @@ class InstanceBuilder {
   InstanceBuilder& name(std::string value);
   InstanceBuilder& source_path(std::string value);
   InstanceBuilder& format(InstanceFormat value);
-  // Either coordinates for every node (distances then Euclidean unless set explicitly) ...
+  // Either coordinates for every node (distances then by a rule: Euclidean unless set with
+  // distance_rule, or an explicit matrix if one is given) ...
   InstanceBuilder& add_node(SourceId source_id, Point where, Score score);
   // ... or no coordinates and an explicit distance matrix.
   InstanceBuilder& add_node(SourceId source_id, Score score);
   InstanceBuilder& distances(DistanceMatrix matrix);
+  InstanceBuilder& distance_rule(DistanceRule rule);
   InstanceBuilder& fleet(int uavs, Distance flight_range);
   // Set when start and end depot stand at the same place (a closed tour).
   InstanceBuilder& closed_tours(bool value);
@@ -116,6 +144,7 @@ class InstanceBuilder {
   std::vector<Point> coordinates_;
   std::vector<Score> scores_;
   std::optional<DistanceMatrix> distances_;
+  DistanceRule rule_;
   bool with_coordinates_ = true;
   int uavs_ = 1;
   Distance flight_range_ = 0.0;
@@ -124,13 +153,23 @@ class InstanceBuilder {
   Instance build_from(std::optional<DistanceMatrix>& distances) const;
 };
 
-// Every instance holds a dense n x n distance matrix of doubles (8 n^2 bytes). Instances are capped
-// at 16 384 nodes, where the matrix takes 2 GiB, so that a large file is refused with a message
-// before anything is allocated, not by running out of memory.
-inline constexpr std::int64_t kMaxInstanceNodes = 16384;
-// Empty when an instance of `nodes` nodes is within the cap; otherwise the memory it would need and
-// the limit, for an error message.
-std::string node_count_problem(std::int64_t nodes);
+// Instances are limited by the memory they take, estimated before anything is allocated: an
+// explicit matrix takes 8 n² bytes (and its reader holds the weights once more while loading), a
+// coordinate instance about kBytesPerCoordinateNode per node while it is read.
+inline constexpr double kInstanceMemoryLimitBytes = 4.0 * (1ull << 30);
+inline constexpr double kBytesPerCoordinateNode = 256.0;
+// A dense matrix handed out by Instance::dense_distances(): 2 GiB, 16 384 nodes.
+inline constexpr double kDenseMatrixLimitBytes = 2.0 * (1ull << 30);
+// Coordinate instances up to this many nodes keep their matrix too (32 MiB at most): the solvers'
+// inner loops then read a table, as before.
+inline constexpr std::int64_t kKeptMatrixNodes = 2048;
+// Empty when an instance of `nodes` nodes fits the memory limit; otherwise the memory it would need
+// and the limit, for an error message.
+std::string instance_size_problem(std::int64_t nodes, bool explicit_matrix);
+// Coordinates beyond this are refused, so that every distance a rule gives is finite.
+inline constexpr double kMaxCoordinate = 1e150;
+// Bytes of a dense n x n matrix of distances.
+double dense_matrix_bytes(std::int64_t nodes);
 
 // Scores are summed in 64-bit integers and written to JSON, where readers often hold numbers as
 // doubles: the total of an instance's scores must stay at most 2^53, where both are exact.
@@ -138,7 +177,5 @@ inline constexpr Score kMaxTotalScore = Score{1} << 53;
 
 // Checks a fleet; throws std::invalid_argument("number of UAVs must be ...") etc.
 void check_fleet(int uavs, Distance flight_range);
-
-DistanceMatrix euclidean_distances(const std::vector<Point>& points);
 
 }  // namespace uavcover

@@ -11,6 +11,8 @@
 namespace uavcover {
 namespace {
 
+// Above this the O(n²) shortest paths alone take minutes; the subset DP itself is far smaller.
+constexpr int kExactDpMaxNodes = 20000;
 constexpr Distance kInfinity = std::numeric_limits<Distance>::infinity();
 using Mask = std::uint32_t;
 
@@ -28,6 +30,19 @@ class ExactDpSolver final : public Solver {
 };
 
 SolveResult ExactDpSolver::solve(const Instance& instance, SolveContext& context) {
+  // The routable targets include the directly reachable ones: too many of those is known in O(n),
+  // before the O(n²) shortest paths below.
+  if (const auto reachable = instance.reachable_targets().size();
+      reachable > static_cast<std::size_t>(params_.max_targets)) {
+    throw std::invalid_argument("exact-dp handles at most max_targets=" + std::to_string(params_.max_targets) +
+                                " reachable targets; '" + instance.name() + "' has at least " +
+                                std::to_string(reachable) + ": use --subsample or a heuristic (nn, mmas-ls)");
+  }
+  if (instance.num_nodes() > kExactDpMaxNodes) {
+    throw std::invalid_argument("exact-dp reads shortest paths over all nodes in O(n²): at most " +
+                                std::to_string(kExactDpMaxNodes) + " nodes; '" + instance.name() + "' has " +
+                                std::to_string(instance.num_nodes()) + ": use --subsample or a heuristic (nn, mmas-ls)");
+  }
   // Targets that could lie on some route within range (shortest paths: any matrix).
   const std::vector<NodeIndex> targets = routable_targets(instance);
   const int n = static_cast<int>(targets.size());

@@ -14,7 +14,7 @@ constexpr Distance kInfinity = std::numeric_limits<Distance>::infinity();
 // instances; for other matrices they keep every depot bound a true lower bound. Empty when the
 // deadline came first (a partial pass gives upper bounds on path lengths, not lower ones).
 std::optional<DistanceMatrix> shortest_paths(const Instance& instance, const Deadline& deadline) {
-  DistanceMatrix paths = instance.distances();
+  DistanceMatrix paths = instance.dense_distances();
   const Eigen::Index nodes = paths.rows();
   for (Eigen::Index via = 0; via < nodes; ++via) {
     if (deadline.expired()) return std::nullopt;

@@ -2,7 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <stdexcept>
+
+#include "solvers/working_memory.h"
 
 namespace uavcover {
 namespace {
@@ -38,6 +42,19 @@ std::size_t roulette_pick(const double* weight_row, const NodeIndex* candidates,
 
 }  // namespace
 
+void check_colony_memory(const Instance& instance) {
+  const double bytes = kColonyMatrices * dense_matrix_bytes(instance.num_nodes());
+  if (bytes <= kWorkingMemoryLimitBytes) return;
+  char text[320];
+  std::snprintf(text, sizeof text,
+                "mmas keeps %d tables of %d x %d doubles for '%s', about %.1f GiB, above the %.0f GiB limit of a "
+                "solver's working memory: use --subsample (at most about %.0f nodes) or the nn solver",
+                kColonyMatrices, instance.num_nodes(), instance.num_nodes(), instance.name().c_str(),
+                bytes / double(1ull << 30), kWorkingMemoryLimitBytes / double(1ull << 30),
+                std::floor(std::sqrt(kWorkingMemoryLimitBytes / (8.0 * kColonyMatrices))));
+  throw std::invalid_argument(text);
+}
+
 void AntSolution::clear() {
   targets.clear();
   route_ends.clear();
@@ -61,7 +78,8 @@ MmasColony::MmasColony(const Instance& instance, const MmasParams& params)
     : instance_(instance),
       params_(params),
       num_nodes_(static_cast<std::size_t>(instance.num_nodes())),
-      distances_(instance.distances().data()) {
+      matrix_((check_colony_memory(instance), instance.dense_distances())),
+      distances_(matrix_.data()) {
   const NodeIndex end = instance.end_depot();
   to_end_.resize(num_nodes_);
   for (NodeIndex node = 0; node <= end; ++node)

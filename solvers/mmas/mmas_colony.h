@@ -33,9 +33,17 @@ struct AntScratch {
   std::vector<char> visited;          // per node
 };
 
+// The distances, the detours d_ij + d_j,end, eta^beta, the trails and the weights: five n x n
+// tables of doubles.
+inline constexpr int kColonyMatrices = 5;
+// Throws std::invalid_argument, with what they would need and the limit, when the colony's tables
+// for `instance` exceed the working-memory limit (at about 10 000 nodes).
+void check_colony_memory(const Instance& instance);
+
 class MmasColony {
  public:
-  // Keeps a reference to `instance`, which must outlive the colony. Trails start at 1.
+  // Keeps a reference to `instance`, which must outlive the colony. Trails start at 1. It checks
+  // check_colony_memory first.
   MmasColony(const Instance& instance, const MmasParams& params);
 
   const Instance& instance() const { return instance_; }
@@ -86,7 +94,8 @@ class MmasColony {
   const Instance& instance_;
   MmasParams params_;
   std::size_t num_nodes_ = 0;
-  const Distance* distances_ = nullptr;  // the instance's row-major matrix
+  DistanceMatrix matrix_;                // the instance's distances as a table
+  const Distance* distances_ = nullptr;  // matrix_, row-major
   std::vector<Distance> to_end_;         // d(j, end depot)
   std::vector<Distance> detours_;        // d(i, j) + d(j, end depot), row-major
   std::vector<double> heuristic_power_;  // eta_ij^beta, row-major

@@ -104,7 +104,7 @@ NeighbourLists nearest_targets(const Instance& instance, int count) {
 }
 
 bool symmetric_distances(const Instance& instance) {
-  const auto& matrix = instance.distances();
+  const DistanceMatrix matrix = instance.dense_distances();
   return matrix == matrix.transpose();
 }
 

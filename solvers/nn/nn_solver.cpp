@@ -19,7 +19,7 @@ NnRule parse_nn_rule(std::string_view text) {
 
 std::vector<std::string> nn_rule_names() { return {"nearest-reachable", "nearest-then-home"}; }
 
-Solution nearest_neighbour_routes(const Instance& instance, NnRule rule) {
+Solution nearest_neighbour_routes(const Instance& instance, NnRule rule, const NeighbourLists* neighbours) {
   const bool literal = rule == NnRule::nearest_then_home;
   const NodeIndex end = instance.end_depot();
   std::vector<char> visited(static_cast<std::size_t>(instance.num_nodes()), 0);
@@ -28,17 +28,35 @@ Solution nearest_neighbour_routes(const Instance& instance, NnRule rule) {
     Route route;
     NodeIndex current = Instance::start_depot();
     Distance flown = 0.0;
+    // The UAV may fly to j: not visited, and (nearest-reachable) home is still within range after.
+    const auto acceptable = [&](NodeIndex j, Distance step) {
+      return !visited[static_cast<std::size_t>(j)] &&
+             (literal || fits_range(flown + step + instance.distance(j, end), instance.flight_range()));
+    };
     while (true) {
       NodeIndex nearest = -1;
       Distance nearest_distance = std::numeric_limits<Distance>::infinity();
-      for (NodeIndex j = instance.first_target(); j <= instance.last_target(); ++j) {
-        if (visited[static_cast<std::size_t>(j)]) continue;
-        const Distance step = instance.distance(current, j);
-        // Strict '<' keeps the lower index on ties.
-        if (step < nearest_distance &&
-            (literal || fits_range(flown + step + instance.distance(j, end), instance.flight_range()))) {
-          nearest = j;
-          nearest_distance = step;
+      if (neighbours != nullptr) {
+        // The list is ordered as the full scan ranks targets, so its first acceptable target is the
+        // scan's answer.
+        for (const NodeIndex j : neighbours->of(current)) {
+          const Distance step = instance.distance(current, j);
+          if (acceptable(j, step)) {
+            nearest = j;
+            nearest_distance = step;
+            break;
+          }
+        }
+      }
+      if (nearest < 0) {
+        for (NodeIndex j = instance.first_target(); j <= instance.last_target(); ++j) {
+          if (visited[static_cast<std::size_t>(j)]) continue;
+          const Distance step = instance.distance(current, j);
+          // Strict '<' keeps the lower index on ties.
+          if (step < nearest_distance && acceptable(j, step)) {
+            nearest = j;
+            nearest_distance = step;
+          }
         }
       }
       if (nearest < 0) break;
@@ -54,6 +72,14 @@ Solution nearest_neighbour_routes(const Instance& instance, NnRule rule) {
     solution.routes.push_back(std::move(route));
   }
   return solution;
+}
+
+Solution nearest_neighbour_routes(const Instance& instance, NnRule rule) {
+  if (instance.num_targets() > kNnListTargets && NeighbourLists::applies(instance)) {
+    const NeighbourLists neighbours(instance, kNnListLength);
+    return nearest_neighbour_routes(instance, rule, &neighbours);
+  }
+  return nearest_neighbour_routes(instance, rule, nullptr);
 }
 
 namespace {

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "solvers/neighbour_lists.h"
 #include "solvers/solver.h"
 
 namespace uavcover {
@@ -34,7 +35,15 @@ struct NnParams {
 // which it can still reach the end depot within its remaining range (under nearest-then-home: to
 // the nearest unvisited target, if it can still get home from there); otherwise it flies to the
 // end depot. Deterministic; ties go to the lower node index.
+// Above kNnListTargets targets each step first scans the current node's kNnListLength nearest
+// targets (NeighbourLists) and scans all targets only when none of those is acceptable: the same
+// routes, in O(n log n + steps * k) instead of O(steps * n) when the lists serve.
 Solution nearest_neighbour_routes(const Instance& instance, NnRule rule = NnRule::nearest_reachable);
+// The same with the given lists, or the full scan at every step with nullptr (tests, benchmarks).
+Solution nearest_neighbour_routes(const Instance& instance, NnRule rule, const NeighbourLists* neighbours);
+
+inline constexpr int kNnListTargets = 2000;
+inline constexpr int kNnListLength = 32;
 
 std::unique_ptr<Solver> make_nn_solver(const NnParams& params);
 

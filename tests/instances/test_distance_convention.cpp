@@ -49,11 +49,11 @@ TEST(DistanceConvention, NintIsTsplibsOwnRuleForEuc2dAndTsplibIsTheOldFlag) {
   const Instance nint = read("tsplib/euc_tiny.tsp", DistanceConvention::nint);
   const Instance tsplib = read("tsplib/euc_tiny.tsp", DistanceConvention::tsplib);
   const Instance old_flag = read("tsplib/euc_tiny.tsp", DistanceConvention::real, true);
-  EXPECT_EQ(nint.distances(), tsplib.distances());
-  EXPECT_EQ(tsplib.distances(), old_flag.distances());
+  EXPECT_EQ(nint.dense_distances(), tsplib.dense_distances());
+  EXPECT_EQ(tsplib.dense_distances(), old_flag.dense_distances());
   // CEIL_2D's own rule is the ceiling, not nint.
-  EXPECT_EQ(read("tsplib/ceil_tiny.tsp", DistanceConvention::tsplib).distances(),
-            read("tsplib/ceil_tiny.tsp", DistanceConvention::ceil).distances());
+  EXPECT_EQ(read("tsplib/ceil_tiny.tsp", DistanceConvention::tsplib).dense_distances(),
+            read("tsplib/ceil_tiny.tsp", DistanceConvention::ceil).dense_distances());
 }
 
 TEST(DistanceConvention, ChaoFilesRoundTooButTsplibRulesAndMatricesAreRefused) {

@@ -11,6 +11,7 @@
 #include "fixtures.h"
 #include "instances/input_file.h"
 #include "instances/loader.h"
+#include "instances/tsplib_reader.h"
 
 namespace uavcover {
 namespace {
@@ -86,7 +87,7 @@ TEST(HostileInstanceFile, CarriageReturnLineEndsReadLikeLineFeeds) {
   for (const auto& [name, content] : {std::pair{"cr.tsp", cr}, std::pair{"crlf.tsp", crlf}}) {
     const ReadInstance read = read_instance_file(folder.write(name, content), {});
     ASSERT_EQ(read.instance.num_nodes(), reference.instance.num_nodes()) << name;
-    EXPECT_EQ(read.instance.distances(), reference.instance.distances()) << name;
+    EXPECT_EQ(read.instance.dense_distances(), reference.instance.dense_distances()) << name;
   }
   // Errors name the right line in a CR-only file: line 5 of the Chao fixture has a NaN.
   const std::string chao = read_fixture("malformed/chao_nan.txt");
@@ -115,7 +116,8 @@ TEST(HostileInstanceFile, ScoresWhoseTotalOverflowsAreRefusedNamingTheFile) {
   EXPECT_TRUE(mentions(error, "2^53")) << error.what();
 }
 
-TEST(HostileInstanceFile, TwentyThousandNodesAreRefusedWithTheMemoryNeeded) {
+// Issue 14: coordinate files keep no n x n matrix, so 20 000 nodes load (they were refused at 16 384).
+TEST(HostileInstanceFile, TwentyThousandCoordinateNodesLoadWithoutAMatrix) {
   const TemporaryFolder folder("nodes");
   std::string tsp = "NAME: big\nTYPE: TSP\nDIMENSION: 20000\nEDGE_WEIGHT_TYPE: EUC_2D\nNODE_COORD_SECTION\n";
   std::string chao = "n 20000\nm 2\ntmax 100\n";
@@ -124,18 +126,41 @@ TEST(HostileInstanceFile, TwentyThousandNodesAreRefusedWithTheMemoryNeeded) {
     chao += std::to_string(k % 1000) + " " + std::to_string(k / 1000) + " " + (k == 1 || k == 20000 ? "0" : "1") + "\n";
   }
   tsp += "EOF\n";
-  InputError error = read_error(folder.write("big.tsp", tsp).string());
-  EXPECT_EQ(error.line(), 3) << error.what();  // refused at DIMENSION, before any node is read
-  EXPECT_TRUE(mentions(error, "20001 x 20001 distance matrix of 3.0 GiB")) << error.what();
-  EXPECT_TRUE(mentions(error, "16384 nodes")) << error.what();
-  std::string explicit_matrix = "NAME: big\nTYPE: TSP\nDIMENSION: 20000\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
-                                "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n";
-  error = read_error(folder.write("explicit.tsp", explicit_matrix).string());
+  const Instance big = read_instance_file(folder.write("big.tsp", tsp), {}).instance;
+  EXPECT_EQ(big.num_targets(), 19999);
+  EXPECT_FALSE(big.explicit_distances());
+  EXPECT_EQ(big.distance(1, big.last_target()), tsplib_distance(TsplibMetric::euc_2d, {2, 0}, {0, 20}, false));
+  EXPECT_EQ(big.distance(0, big.end_depot()), 0.0);
+  const Instance chao_big = read_instance_file(folder.write("big.txt", chao), {}).instance;
+  EXPECT_EQ(chao_big.num_targets(), 19998);
+}
+
+// The limit is memory, estimated at the header, before anything is read or allocated.
+TEST(HostileInstanceFile, InstancesBeyondTheMemoryLimitAreRefusedAtTheirHeader) {
+  const TemporaryFolder folder("nodes");
+  const std::string huge_tsp = "NAME: big\nTYPE: TSP\nDIMENSION: 100000000\nEDGE_WEIGHT_TYPE: EUC_2D\n"
+                               "NODE_COORD_SECTION\n1 0 0\n";
+  InputError error = read_error(folder.write("huge.tsp", huge_tsp).string());
   EXPECT_EQ(error.line(), 3) << error.what();
-  EXPECT_TRUE(mentions(error, "GiB")) << error.what();
-  error = read_error(folder.write("big.txt", chao).string());
+  EXPECT_TRUE(mentions(error, "100000001 nodes need about 23.8 GiB to read, above the 4.0 GiB limit")) << error.what();
+  error = read_error(folder.write("huge.txt", "n 100000000\nm 2\ntmax 100\n0 0 0\n").string());
   EXPECT_EQ(error.line(), 1) << error.what();
-  EXPECT_TRUE(mentions(error, "20000 x 20000 distance matrix")) << error.what();
+  EXPECT_TRUE(mentions(error, "GiB")) << error.what();
+  // An explicit matrix of 20 000 nodes is judged once both DIMENSION and EXPLICIT are known.
+  const std::string explicit_matrix = "NAME: big\nTYPE: TSP\nDIMENSION: 20000\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
+                                      "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n";
+  error = read_error(folder.write("explicit.tsp", explicit_matrix).string());
+  EXPECT_EQ(error.line(), 4) << error.what();
+  EXPECT_TRUE(mentions(error, "explicit 20001 x 20001 distance matrix need about 6.0 GiB")) << error.what();
+  const std::string type_first = "NAME: big\nTYPE: TSP\nEDGE_WEIGHT_TYPE: EXPLICIT\nDIMENSION: 20000\n"
+                                 "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n";
+  error = read_error(folder.write("explicit2.tsp", type_first).string());
+  EXPECT_EQ(error.line(), 4) << error.what();
+  // 16 000 explicit nodes are within the limit: the file is read (and found truncated).
+  const std::string within = "NAME: big\nTYPE: TSP\nDIMENSION: 16000\nEDGE_WEIGHT_TYPE: EXPLICIT\n"
+                             "EDGE_WEIGHT_FORMAT: FULL_MATRIX\nEDGE_WEIGHT_SECTION\n0 1\n";
+  error = read_error(folder.write("explicit3.tsp", within).string());
+  EXPECT_TRUE(mentions(error, "truncated")) << error.what();
 }
 
 }  // namespace

@@ -80,7 +80,7 @@ TEST(Subsample, EdgeSizes) {
 
   const Instance all = subsample(full, 10, 3);
   EXPECT_EQ(target_ids(all), target_ids(full));
-  EXPECT_EQ(all.distances(), full.distances());
+  EXPECT_EQ(all.dense_distances(), full.dense_distances());
 
   EXPECT_THROW(subsample(full, 11, 3), std::invalid_argument);
   EXPECT_THROW(subsample(full, -1, 3), std::invalid_argument);
@@ -91,7 +91,7 @@ TEST(Subsample, CopiesDistancesRatherThanRecomputingThem) {
   rounded.tsplib_distances = true;
   const Instance full = read_instance_file(testing::fixture("tsplib/euc_tiny.tsp"), rounded).instance;
   const Instance sample = subsample(full, 3, 1);
-  EXPECT_EQ(sample.distances(), full.distances());  // nint values, not Euclidean
+  EXPECT_EQ(sample.dense_distances(), full.dense_distances());  // nint values, not Euclidean
   EXPECT_TRUE(sample.closed_tours());
 
   const Instance explicit_full = read_instance_file(testing::fixture("tsplib/explicit_lower_row.tsp"), {}).instance;

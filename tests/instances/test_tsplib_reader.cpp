@@ -56,7 +56,7 @@ TEST(TsplibReader, Euc2dRealDistancesAndLayout) {
   EXPECT_DOUBLE_EQ(between(instance, 2, 3), 2.5);
   EXPECT_DOUBLE_EQ(between(instance, 2, 4), std::sqrt(13.0));
   EXPECT_DOUBLE_EQ(between(instance, 4, 3), std::sqrt(1.25));
-  EXPECT_EQ(instance.distances(), instance.distances().transpose());
+  EXPECT_EQ(instance.dense_distances(), instance.dense_distances().transpose());
 
   // CD = the round trip to the farthest target, node 2 at distance 5.
   EXPECT_DOUBLE_EQ(instance.critical_distance(), 10.0);
@@ -139,10 +139,10 @@ TEST(TsplibReader, EveryExplicitLayoutGivesTheSameInstance) {
     const Instance instance = read(std::string("tsplib/explicit_") + layout + ".tsp");
     EXPECT_FALSE(instance.has_coordinates());
     EXPECT_EQ(source_ids(instance), (std::vector<SourceId>{1, 2, 3, 4, 1}));
-    EXPECT_EQ(instance.distances(), expected);
+    EXPECT_EQ(instance.dense_distances(), expected);
     EXPECT_DOUBLE_EQ(instance.critical_distance(), 14.0);
     // tsplib_distances changes nothing for given weights.
-    EXPECT_EQ(read(std::string("tsplib/explicit_") + layout + ".tsp", true).distances(), expected);
+    EXPECT_EQ(read(std::string("tsplib/explicit_") + layout + ".tsp", true).dense_distances(), expected);
   }
 }
 

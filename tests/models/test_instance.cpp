@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "models/instance.h"
+#include "models/random.h"
 #include "models/solution.h"
 
 namespace uavcover {
@@ -89,14 +90,63 @@ TEST(Instance, RefusesScoresWhoseTotalIsNotExact) {
   EXPECT_EQ(line_of(2, kMaxTotalScore / 2).total_score(), kMaxTotalScore);
 }
 
-// Issue 18, item 16: a 20 000-node instance needs a 3 GiB matrix; it is refused before allocating.
-TEST(Instance, RefusesMoreNodesThanTheMatrixLimit) {
-  EXPECT_TRUE(node_count_problem(kMaxInstanceNodes).empty());
-  EXPECT_NE(node_count_problem(20000).find("20000 x 20000 distance matrix of 3.0 GiB"), std::string::npos)
-      << node_count_problem(20000);
+// Issue 14: the node cap gave way to a memory limit; an explicit matrix is judged by its 8 n² bytes
+// (twice, while it is read), coordinates by a few hundred bytes per node.
+TEST(Instance, SizeLimitIsMemory) {
+  EXPECT_TRUE(instance_size_problem(16384, true).empty());
+  EXPECT_NE(instance_size_problem(20000, true).find("explicit 20000 x 20000 distance matrix need about 6.0 GiB"),
+            std::string::npos)
+      << instance_size_problem(20000, true);
+  EXPECT_TRUE(instance_size_problem(1000000, false).empty());
+  EXPECT_FALSE(instance_size_problem(100000000, false).empty());
   InstanceBuilder builder;
-  for (int k = 0; k < kMaxInstanceNodes + 1; ++k) builder.add_node(k, {static_cast<double>(k), 0}, 0);
-  EXPECT_THROW(builder.build(), std::invalid_argument);
+  for (int k = 0; k < 20000; ++k) builder.add_node(k, {static_cast<double>(k), 0}, 0);
+  const Instance line = builder.fleet(1, 1.0).build();
+  EXPECT_FALSE(line.explicit_distances());
+  EXPECT_EQ(line.distance(3, 19003), 19000.0);
+}
+
+// Coordinate instances compute distances on demand; small ones keep the same values as a table.
+// Either way every distance is the rule's, and dense_distances() gives them all.
+TEST(Instance, DistancesOnDemandEqualTheTable) {
+  for (const int nodes : {50, static_cast<int>(kKeptMatrixNodes) + 50}) {
+    InstanceBuilder builder;
+    Rng rng(7);
+    for (int k = 0; k < nodes; ++k) builder.add_node(k, {rng.uniform() * 100, rng.uniform() * 100}, k == 0 || k + 1 == nodes ? 0 : 1);
+    DistanceRule rule;
+    rule.metric = CoordinateMetric::att;
+    rule.rounding = DistanceRounding::att_up;
+    const Instance instance = builder.distance_rule(rule).fleet(1, 1.0).build();
+    const DistanceMatrix table = instance.dense_distances();
+    for (NodeIndex i = 0; i < nodes; i += 7) {
+      for (NodeIndex j = 0; j < nodes; ++j) {
+        ASSERT_EQ(instance.distance(i, j), table(i, j));
+        if (i != j) {
+          ASSERT_EQ(table(i, j), rule.between(instance.coordinates(i), instance.coordinates(j)));
+        }
+      }
+    }
+  }
+}
+
+// A dense matrix is handed out only within its memory limit, with a one-line refusal beyond.
+TEST(Instance, DenseDistancesRefuseBeyondTheLimit) {
+  InstanceBuilder builder;
+  for (int k = 0; k < 17000; ++k) builder.add_node(k, {static_cast<double>(k), 0}, 0);
+  const Instance big = builder.fleet(1, 1.0).build();
+  try {
+    (void)big.dense_distances();
+    FAIL() << "a 17000 x 17000 matrix was handed out";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("17000 x 17000 distance matrix"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("--subsample"), std::string::npos) << error.what();
+  }
+}
+
+TEST(Instance, CoordinatesBeyondTheBoundAreRefused) {
+  InstanceBuilder builder;
+  builder.add_node(0, {0, 0}, 0).add_node(1, {1e200, 0}, 1).add_node(2, {0, 0}, 0);
+  EXPECT_THROW(builder.fleet(1, 1.0).build(), std::invalid_argument);
 }
 
 }  // namespace

@@ -221,7 +221,7 @@ std::map<std::uint64_t, Distance> brute_force_routes(const Instance& instance, c
 Instance stretched_instance(Rng& rng, int targets) {
   const testing::TinySpec spec = random_spec(rng, targets);
   const Instance plain = make_instance(spec);
-  DistanceMatrix d = plain.distances();
+  DistanceMatrix d = plain.dense_distances();
   for (Eigen::Index i = 0; i < d.rows(); ++i) {
     for (Eigen::Index j = 0; j < d.cols(); ++j) d(i, j) *= 1.0 + 0.6 * rng.uniform();
   }

@@ -1,1 +1,1 @@
-uavcover_add_test(test_nn SOURCES test_nn.cpp DEPENDS uavcover_solvers uavcover_validation)
+uavcover_add_test(test_nn SOURCES test_nn.cpp test_neighbour_lists.cpp DEPENDS uavcover_solvers uavcover_validation)
