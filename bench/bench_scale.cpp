@@ -23,7 +23,8 @@ namespace {
 
 std::string generated_name(int targets) { return "gen:uniform:" + std::to_string(targets) + ":1"; }
 
-// The range of scripts/bench-scale: 0.0045 sqrt(n) CD.
+// The range of scripts/bench-scale, where a UAV serves about 1% of n: 0.32 CD at 1 000 targets,
+// 0.66 CD at 10 000, 1.85 CD at 100 000.
 Instance scale_instance(int targets) {
   static std::map<int, Instance> cache;
   const auto found = cache.find(targets);
@@ -31,7 +32,7 @@ Instance scale_instance(int targets) {
   LoadOptions options;
   options.uavs = 10;
   char range[32];
-  std::snprintf(range, sizeof range, "%.4fCD", 0.0045 * std::sqrt(static_cast<double>(targets)));
+  std::snprintf(range, sizeof range, "%.4fCD", targets <= 10000 ? 0.32 * std::pow(targets / 1000.0, 0.3143) : 0.66 * std::pow(targets / 10000.0, 0.4476));
   options.range = range;
   return cache.emplace(targets, load_instance(generated_name(targets), options)).first->second;
 }
