@@ -183,5 +183,23 @@ TEST(ExactDp, ExpiredDeadlineGivesAFeasibleNonOptimalAnswer) {
   EXPECT_TRUE(validate(instance, result.solution).ok());
 }
 
+// Issue 14: on a large instance the refusal comes from the O(n) count of the directly reachable
+// targets, before the O(n²) shortest paths, and says what to do instead.
+TEST(ExactDp, RefusesALargeInstanceBeforeItsShortestPaths) {
+  InstanceBuilder builder;
+  builder.add_node(0, {0, 0}, 0);
+  for (int k = 1; k <= 30000; ++k) builder.add_node(k, {static_cast<double>(k % 173), static_cast<double>(k / 173)}, 1);
+  builder.add_node(0, {0, 0}, 0);
+  const Instance instance = builder.fleet(2, 1e6).build();
+  SolveContext context;
+  try {
+    make_exact_dp_solver(ExactDpParams{})->solve(instance, context);
+    FAIL() << "exact-dp took 30 000 reachable targets";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("has at least 30000"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("--subsample"), std::string::npos) << error.what();
+  }
+}
+
 }  // namespace
 }  // namespace uavcover

@@ -686,5 +686,24 @@ TEST(MmasSolver, Ch150AtTheCriticalDistance) {
   EXPECT_GT(objective(instance, result.solution).score, nn.score);
 }
 
+// Issue 14: the colony's five n x n tables are estimated before they are allocated; at 11 000 nodes
+// (4.5 GiB) mmas refuses with the limit and what to use instead. The instance itself is O(n).
+TEST(MmasColony, RefusesTablesBeyondTheWorkingMemoryLimit) {
+  InstanceBuilder builder;
+  for (int k = 0; k < 11000; ++k) builder.add_node(k, {static_cast<double>(k), 0}, k == 0 || k == 10999 ? 0 : 1);
+  const Instance big = builder.fleet(1, 100.0).build();
+  try {
+    check_colony_memory(big);
+    FAIL() << "11 000 nodes passed";
+  } catch (const std::invalid_argument& error) {
+    EXPECT_NE(std::string(error.what()).find("mmas keeps 5 tables of 11000 x 11000 doubles"), std::string::npos)
+        << error.what();
+    EXPECT_NE(std::string(error.what()).find("--subsample"), std::string::npos) << error.what();
+  }
+  InstanceBuilder small;
+  for (int k = 0; k < 10000; ++k) small.add_node(k, {static_cast<double>(k), 0}, k == 0 || k == 9999 ? 0 : 1);
+  EXPECT_NO_THROW(check_colony_memory(small.fleet(1, 100.0).build()));
+}
+
 }  // namespace
 }  // namespace uavcover
