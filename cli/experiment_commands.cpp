@@ -69,6 +69,8 @@ struct ReproduceArgs {
   double bound_time_limit_s = 60.0;
   ReproduceOptions options;
   std::string readings;       // --readings: the sweep instead of the tables
+  std::string readings_shard;                // --shard i/N: one cluster slice of the sweep
+  std::vector<std::string> readings_merge;   // --merge DIR...: the shards' folders put together
   std::string paper_reading;  // --paper-reading: a named preset of the MMAS/NN/distance flags
   std::string distances;
   bool nn_only = false;
@@ -85,13 +87,22 @@ int run_readings_sweep(ReproduceArgs& args) {
   sweep.solver_options = args.options.solver_options;
   sweep.stop_flag = args.options.stop_flag;
   sweep.nn_only = args.nn_only;
+  if (!args.readings_merge.empty()) {
+    if (!args.readings_shard.empty()) throw std::invalid_argument("--merge puts shards together; drop --shard");
+    const std::string text = merge_readings(sweep, args.readings_merge, args.out);
+    std::cout << text << "Wrote " << args.out << "/readings.md, readings.svg, readings_rows.csv and runs.csv from "
+              << args.readings_merge.size() << " shard(s)\n";
+    return kSuccess;
+  }
+  if (!args.readings_shard.empty()) sweep.shard = parse_shard(args.readings_shard);
   ProgressPrinter progress("readings", 0, !args.quiet);
   const std::string text = sweep_readings(sweep, args.out, [&](std::size_t done, std::size_t total) {
     progress.count(static_cast<long long>(done), static_cast<long long>(total), "runs");
   });
   progress.finish();
-  std::cout << text << "Wrote " << args.out << "/readings.md, readings.svg, readings_rows.csv and runs.csv\n";
-  return kSuccess;
+  std::cout << text << "Wrote " << args.out << "/readings.md, readings.svg, readings_rows.csv and runs.csv"
+            << (sweep.shard ? " and shard.json" : "") << "\n";
+  return status_after_interrupt(args.options.stop_flag, kSuccess);
 }
 
 int run_reproduce(ReproduceArgs& args) {
@@ -103,6 +114,9 @@ int run_reproduce(ReproduceArgs& args) {
   // The shared ant-colony options set the paper's MMAS; extra solvers keep their own defaults.
   args.options.solver_options = args.parameters.resolve(true, false);
   if (!args.distances.empty()) args.options.distances = parse_distance_convention(args.distances);
+  if (args.readings.empty() && (!args.readings_shard.empty() || !args.readings_merge.empty())) {
+    throw std::invalid_argument("--shard and --merge split a --readings sweep; the tables run whole");
+  }
   if (!args.readings.empty()) {
     if (!args.paper_reading.empty() || !args.distances.empty()) {
       throw std::invalid_argument("--readings sweeps the readings itself; drop --paper-reading and --distances");
@@ -341,6 +355,11 @@ CommandRunner add_reproduce_command(CLI::App& app) {
                       "sweep readings instead: ofat, combinations, or a comma list such as "
                       "deposit=own-route+distances=floor (docs/reproduction.md)");
   command->add_flag("--nn-only", args->nn_only, "with --readings: NN alone, ranked by NN's error");
+  command->add_option("--shard", args->readings_shard,
+                      "with --readings: run the i-th of N disjoint slices of the readings: i/N (docs/cluster.md)");
+  command->add_option("--merge", args->readings_merge,
+                      "with --readings: put the shards' folders together into --out instead of running")
+      ->expected(1, -1);
   add_solver_parameter_options(*command, args->parameters);
   command->add_flag("--quiet,-q", args->quiet, "no progress on stderr");
   return [args, command] { return command->parsed() ? run_reproduce(*args) : -1; };

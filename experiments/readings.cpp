@@ -11,8 +11,11 @@
 #include "experiments/job_pool.h"
 #include "experiments/output_batch.h"
 #include "experiments/paper_tables.h"
+#include "experiments/readings_shard.h"
 #include "experiments/run.h"
 #include "instances/loader.h"
+#include "instances/input_error.h"
+#include "reports/atomic_file.h"
 #include "reports/csv.h"
 #include "reports/svg_chart.h"
 #include "reports/table.h"
@@ -260,17 +263,31 @@ std::string pheromone_band_svg(const std::vector<TraceRow>& trace, const std::st
   return svg_line_chart(chart);
 }
 
-}  // namespace
 
-std::string sweep_readings(const ReadingsOptions& options, const std::string& out_dir,
-                           const ReadingsProgress& progress) {
+// What a sweep runs: its rows, one configuration per reading, the instance under each distance
+// convention, and every distinct (key, row, seed) once, in the order runs.csv lists them.
+struct SweepPlan {
+  std::vector<SweepRow> rows;
+  std::vector<ReadingConfig> configs;
+  std::map<DistanceConvention, Instance> bases;
+  std::vector<SweepJob> jobs;
+};
+
+Instance load_base(const ReadingsOptions& options, DistanceConvention distances) {
+  LoadOptions load;
+  load.data_dir = options.data_dir;
+  load.uavs = 1;
+  load.range = "CD";
+  load.distances = distances;
+  return load_instance(options.instance, load);
+}
+
+SweepPlan plan_sweep(const ReadingsOptions& options) {
   if (options.runs < 1) throw std::invalid_argument("--runs must be at least 1");
   if (options.threads < 1) throw std::invalid_argument("--threads must be at least 1");
   if (options.readings.empty()) throw std::invalid_argument("no readings to sweep");
-  const std::vector<SweepRow> rows = sweep_rows();
-
-  std::vector<ReadingConfig> configs;
-  std::map<DistanceConvention, Instance> bases;
+  SweepPlan plan;
+  plan.rows = sweep_rows();
   for (const PaperReading& reading : options.readings) {
     ReadingConfig config;
     config.options = options.solver_options;
@@ -278,41 +295,34 @@ std::string sweep_readings(const ReadingsOptions& options, const std::string& ou
     const std::string distances = to_string(config.distances);
     config.nn_key = distances + "|" + config.options.nn.to_json().dump();
     config.mmas_key = distances + "|" + config.options.mmas.to_json().dump();
-    if (!bases.contains(config.distances)) {
-      LoadOptions load;
-      load.data_dir = options.data_dir;
-      load.uavs = 1;
-      load.range = "CD";
-      load.distances = config.distances;
-      bases.emplace(config.distances, load_instance(options.instance, load));
-    }
-    configs.push_back(config);
+    if (!plan.bases.contains(config.distances)) plan.bases.emplace(config.distances, load_base(options, config.distances));
+    plan.configs.push_back(config);
   }
-
   // Every distinct (key, row, seed) runs once.
-  std::vector<SweepJob> jobs;
   std::map<std::string, bool> planned;
-  for (std::size_t c = 0; c < configs.size(); ++c) {
-    for (const auto& [solver, key, seeds] : {std::tuple{std::string("nn"), configs[c].nn_key, 1},
-                                             std::tuple{std::string("mmas"), configs[c].mmas_key, options.runs}}) {
+  for (std::size_t c = 0; c < plan.configs.size(); ++c) {
+    for (const auto& [solver, key, seeds] : {std::tuple{std::string("nn"), plan.configs[c].nn_key, 1},
+                                             std::tuple{std::string("mmas"), plan.configs[c].mmas_key, options.runs}}) {
       if (planned[solver + key] || (options.nn_only && solver == "mmas")) continue;
       planned[solver + key] = true;
-      for (std::size_t r = 0; r < rows.size(); ++r) {
-        for (int seed = 1; seed <= seeds; ++seed) jobs.push_back({key, solver, c, r, static_cast<Seed>(seed)});
+      for (std::size_t r = 0; r < plan.rows.size(); ++r) {
+        for (int seed = 1; seed <= seeds; ++seed) plan.jobs.push_back({key, solver, c, r, static_cast<Seed>(seed)});
       }
     }
   }
+  return plan;
+}
 
-  fs::create_directories(out_dir);
-  std::vector<SweepRun> results(jobs.size());
-  const Deadline clock;
+std::vector<SweepRun> run_sweep(const ReadingsOptions& options, const SweepPlan& plan,
+                                const ReadingsProgress& progress) {
+  std::vector<SweepRun> results(plan.jobs.size());
   run_jobs(
-      jobs.size(), options.threads,
+      plan.jobs.size(), options.threads,
       [&](std::size_t k) {
-        const SweepJob& job = jobs[k];
-        const ReadingConfig& config = configs[job.config];
-        const Instance& base = bases.at(config.distances);
-        const SweepRow& row = rows[job.row];
+        const SweepJob& job = plan.jobs[k];
+        const ReadingConfig& config = plan.configs[job.config];
+        const Instance& base = plan.bases.at(config.distances);
+        const SweepRow& row = plan.rows[job.row];
         const Instance instance = base.with_fleet(row.uavs, row.range_factor * base.critical_distance());
         RunSpec spec;
         spec.solver = job.solver;
@@ -325,7 +335,17 @@ std::string sweep_readings(const ReadingsOptions& options, const std::string& ou
       [&](std::size_t done, std::size_t total, std::size_t) {
         if (progress) progress(done, total);
       });
-  const double wall_s = clock.elapsed_s();
+  return results;
+}
+
+// Ranks the readings from their runs and adds every output file to `outputs` (which the caller
+// writes); `wall_time` ends the summary's sentence ("12.3 s"). Returns the Markdown.
+std::string report_sweep(const ReadingsOptions& options, SweepPlan& plan, const std::vector<SweepRun>& results,
+                         const std::string& wall_time, const std::string& out_dir, OutputBatch& outputs) {
+  const std::vector<SweepRow>& rows = plan.rows;
+  std::vector<ReadingConfig>& configs = plan.configs;
+  std::map<DistanceConvention, Instance>& bases = plan.bases;
+  const std::vector<SweepJob>& jobs = plan.jobs;
 
   // Per (solver + key, row): the runs.
   std::map<std::pair<std::string, std::size_t>, std::vector<const SweepRun*>> groups;
@@ -380,7 +400,6 @@ std::string sweep_readings(const ReadingsOptions& options, const std::string& ou
     return options.nn_only ? a.nn_mae34 < b.nn_mae34 : a.mae34 < b.mae34;
   });
 
-  OutputBatch outputs;
   // Every run.
   std::ostringstream runs_text;
   CsvWriter runs_csv(runs_text, {"readings", "solver", "table", "range", "uavs", "seed", "covered", "targets",
@@ -456,11 +475,7 @@ std::string sweep_readings(const ReadingsOptions& options, const std::string& ou
       configs.push_back(config);
       names.push_back({});
       if (!bases.contains(DistanceConvention::real)) {
-        LoadOptions load;
-        load.data_dir = options.data_dir;
-        load.uavs = 1;
-        load.range = "CD";
-        bases.emplace(DistanceConvention::real, load_instance(options.instance, load));
+        bases.emplace(DistanceConvention::real, load_base(options, DistanceConvention::real));
       }
     }
     if (defaults != shown.front()) shown.insert(shown.begin(), defaults);
@@ -493,12 +508,204 @@ std::string sweep_readings(const ReadingsOptions& options, const std::string& ou
        << (options.nn_only ? std::string("NN only, ") : "MMAS with seeds 1.." + std::to_string(options.runs) + " per row, ")
        << "NN once (deterministic). " << rows.size() << " rows: Tables 3 and 4 and FR = 2CD "
        << "with 4 UAVs (the paper's text). Every solution was checked by the independent validator. "
-       << results.size() << " runs, wall time " << format_fixed(wall_s, 1) << " s."
+       << results.size() << " runs, wall time " << wall_time << "."
        << (any_interrupted ? " Some runs were interrupted; their figures are the best found until then." : "")
        << "\n" << band_note;
   outputs.add((fs::path(out_dir) / "readings.md").string(), text.str());
-  outputs.write_all();
   return text.str();
+}
+
+}  // namespace
+
+nlohmann::json readings_sweep_identity(const ReadingsOptions& options) {
+  nlohmann::json readings = nlohmann::json::array();
+  for (const PaperReading& reading : options.readings) readings.push_back(reading.name());
+  return {{"readings", readings},
+          {"runs", options.runs},
+          {"nn_only", options.nn_only},
+          {"instance", options.instance},
+          {"mmas", options.solver_options.mmas.to_json()},
+          {"nn", options.solver_options.nn.to_json()}};
+}
+
+std::string sweep_readings(const ReadingsOptions& options, const std::string& out_dir,
+                           const ReadingsProgress& progress) {
+  if (!options.shard) {
+    SweepPlan plan = plan_sweep(options);
+    fs::create_directories(out_dir);
+    const Deadline clock;
+    const std::vector<SweepRun> results = run_sweep(options, plan, progress);
+    OutputBatch outputs;
+    const std::string text =
+        report_sweep(options, plan, results, format_fixed(clock.elapsed_s(), 1) + " s", out_dir, outputs);
+    outputs.write_all();
+    return text;
+  }
+  const Shard shard = *options.shard;
+  ReadingsOptions part = options;
+  part.shard.reset();
+  part.band = false;  // the merge traces the closest reading of the whole sweep
+  part.readings.clear();
+  for (std::size_t k = 0; k < options.readings.size(); ++k) {
+    if (shard.holds(k)) part.readings.push_back(options.readings[k]);
+  }
+  if (part.readings.empty()) {
+    throw std::invalid_argument("--shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) +
+                                " holds no reading: the set has " + std::to_string(options.readings.size()) +
+                                ", so use at most that many shards");
+  }
+  SweepPlan plan = plan_sweep(part);
+  ReadingsShardManifest manifest;
+  manifest.shard = shard;
+  manifest.sweep = readings_sweep_identity(options);
+  fs::create_directories(out_dir);
+  write_file_atomically(fs::path(out_dir) / "shard.json", readings_shard_json(manifest));
+  const Deadline clock;
+  const std::vector<SweepRun> results = run_sweep(part, plan, progress);
+  manifest.wall_s = clock.elapsed_s();
+  OutputBatch outputs;
+  const std::string text = report_sweep(part, plan, results, format_fixed(manifest.wall_s, 1) + " s", out_dir, outputs);
+  const bool stopped = (options.stop_flag != nullptr && options.stop_flag->load()) ||
+                       std::any_of(results.begin(), results.end(), [](const SweepRun& run) { return run.interrupted; });
+  manifest.status = stopped ? "interrupted" : "complete";
+  outputs.add((fs::path(out_dir) / "shard.json").string(), readings_shard_json(manifest));  // last: the runs are in
+  outputs.write_all();
+  return text;
+}
+
+namespace {
+
+std::string shard_name(const Shard& shard, const std::string& folder) {
+  return "shard " + std::to_string(shard.index) + "/" + std::to_string(shard.count) + " (" + folder + ")";
+}
+
+// Every run in a shard's runs.csv, under each reading it lists: (solver, reading, row, seed).
+using FoundRuns = std::map<std::tuple<std::string, std::string, std::size_t, Seed>, SweepRun>;
+
+void read_shard_runs(const fs::path& file, const std::vector<SweepRow>& rows, FoundRuns& found) {
+  const CsvTable table = read_csv_file(file);
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const long long number = table.integer_at(r, "table");
+    const long long uavs = table.integer_at(r, "uavs");
+    const std::string& range = table.at(r, "range");
+    std::size_t row = rows.size();
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      if (rows[k].table == number && rows[k].uavs == uavs && rows[k].range_spec == range) row = k;
+    }
+    if (row == rows.size()) {
+      throw InputError(file.string(), table.lines[r],
+                       "no row of the sweep is table " + std::to_string(number) + ", FR = " + range + ", " +
+                           std::to_string(uavs) + " UAVs");
+    }
+    const std::string& interrupted = table.at(r, "interrupted");
+    if (interrupted != "yes" && interrupted != "no") {
+      throw InputError(file.string(), table.lines[r], "interrupted must be yes or no: '" + interrupted + "'");
+    }
+    const SweepRun run{static_cast<int>(table.integer_at(r, "covered")), static_cast<int>(table.integer_at(r, "targets")),
+                       table.number_at(r, "distance"), table.number_at(r, "time_s"), interrupted == "yes"};
+    const Seed seed = static_cast<Seed>(table.integer_at(r, "seed"));
+    std::istringstream names(table.at(r, "readings"));
+    for (std::string name; names >> name;) found[{table.at(r, "solver"), name, row, seed}] = run;
+  }
+}
+
+}  // namespace
+
+std::string merge_readings(const ReadingsOptions& options, const std::vector<std::string>& shard_dirs,
+                           const std::string& out_dir) {
+  ReadingsOptions whole = options;
+  whole.shard.reset();
+  SweepPlan plan = plan_sweep(whole);
+  const nlohmann::json identity = readings_sweep_identity(whole);
+  const auto refuse = [](const std::vector<std::string>& problems) {
+    std::string text = "refusing to merge the readings shards: ";
+    for (std::size_t p = 0; p < problems.size(); ++p) text += (p == 0 ? "" : "; ") + problems[p];
+    throw std::invalid_argument(text + "; nothing written");
+  };
+  if (shard_dirs.empty()) refuse({"no shard folders given"});
+
+  std::vector<ReadingsShardManifest> manifests;
+  for (const std::string& dir : shard_dirs) manifests.push_back(read_readings_shard(fs::path(dir) / "shard.json"));
+  std::vector<std::string> problems;
+  const int count = manifests.front().shard.count;
+  std::map<int, std::vector<std::size_t>> by_index;
+  for (std::size_t s = 0; s < manifests.size(); ++s) {
+    const ReadingsShardManifest& m = manifests[s];
+    const std::string name = shard_name(m.shard, shard_dirs[s]);
+    by_index[m.shard.index].push_back(s);
+    if (m.shard.count != count) {
+      problems.push_back(name + " is one of " + std::to_string(m.shard.count) + " shards, not " + std::to_string(count));
+    }
+    for (const auto& [key, value] : identity.items()) {
+      if (!m.sweep.contains(key) || m.sweep.at(key) != value) {
+        const std::string theirs = m.sweep.contains(key) ? m.sweep.at(key).dump() : "none";
+        problems.push_back(name + " belongs to another sweep: its " + key + " differ from this merge's" +
+                           (theirs.size() + value.dump().size() < 80 ? " (" + theirs + ", not " + value.dump() + ")"
+                                                                      : std::string()));
+      }
+    }
+    if (m.status == "running") {
+      problems.push_back(name + " did not finish (shard.json still says running: killed, out of time or still running)");
+    } else if (m.status == "interrupted") {
+      problems.push_back(name + " was interrupted: its runs were cut short; run it again");
+    }
+    std::error_code error;
+    if (fs::exists(out_dir) && fs::equivalent(out_dir, shard_dirs[s], error)) {
+      problems.push_back("--out " + out_dir + " is " + name + "; merge into another folder");
+    }
+  }
+  for (int index = 1; index <= count; ++index) {
+    const auto held = by_index.find(index);
+    const std::string shard = "shard " + std::to_string(index) + "/" + std::to_string(count);
+    if (held == by_index.end()) {
+      problems.push_back(shard + " is missing: no folder given holds it");
+    } else if (held->second.size() > 1) {
+      problems.push_back(shard + " is given twice: " + shard_dirs[held->second[0]] + " and " +
+                         shard_dirs[held->second[1]]);
+    }
+  }
+  if (!problems.empty()) refuse(problems);
+
+  // Every run of the whole sweep, from the shard that holds a reading sharing it.
+  FoundRuns found;
+  double wall_s = 0.0;
+  for (std::size_t s = 0; s < shard_dirs.size(); ++s) {
+    read_shard_runs(fs::path(shard_dirs[s]) / "runs.csv", plan.rows, found);
+    wall_s += manifests[s].wall_s;
+  }
+  std::vector<SweepRun> results(plan.jobs.size());
+  std::size_t missing = 0;
+  std::string first_missing;
+  for (std::size_t k = 0; k < plan.jobs.size(); ++k) {
+    const SweepJob& job = plan.jobs[k];
+    bool have = false;
+    for (std::size_t c = 0; c < plan.configs.size() && !have; ++c) {
+      const std::string& key = job.solver == "nn" ? plan.configs[c].nn_key : plan.configs[c].mmas_key;
+      const auto run = found.find({job.solver, whole.readings[c].name(), job.row, job.seed});
+      if (key != job.key || run == found.end()) continue;
+      results[k] = run->second;
+      have = true;
+    }
+    if (!have && missing++ == 0) {
+      const SweepRow& row = plan.rows[job.row];
+      first_missing = job.solver + " seed " + std::to_string(job.seed) + " on table " + std::to_string(row.table) +
+                      ", " + std::to_string(row.uavs) + " UAVs for " + whole.readings[job.config].name();
+    }
+    if (have && results[k].interrupted) problems.push_back("a run in the shards was interrupted: run its shard again");
+  }
+  if (missing > 0) {
+    problems.push_back("the shards' runs.csv files lack " + std::to_string(missing) + " run(s) of the sweep, first: " +
+                       first_missing);
+  }
+  if (!problems.empty()) refuse({problems.front()});
+
+  fs::create_directories(out_dir);
+  OutputBatch outputs;
+  const std::string text =
+      report_sweep(whole, plan, results,
+                   format_fixed(wall_s, 1) + " s summed over " + std::to_string(count) + " shards", out_dir, outputs);
+  outputs.write_all();
+  return text;
 }
 
 }  // namespace uavcover

@@ -4,9 +4,12 @@
 // the published figures (docs/reproduction.md, "Which reading comes closest").
 #include <atomic>
 #include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "experiments/shard.h"
 #include "instances/distance_convention.h"
 #include "models/types.h"
 #include "solvers/options.h"
@@ -57,6 +60,9 @@ struct ReadingsOptions {
   SolverOptions solver_options;  // the readings change these
   bool band = true;  // also trace one run of the defaults and of the closest reading
   bool nn_only = false;  // NN alone (milliseconds per row): the readings ranked by NN's error
+  // A cluster's slice: only the readings at 1-based positions k of the set with
+  // (k - 1) mod N + 1 == i, each with all its runs, and no band (merge_readings traces it).
+  std::optional<Shard> shard;
   const std::atomic<bool>* stop_flag = nullptr;
 };
 
@@ -68,8 +74,22 @@ using ReadingsProgress = std::function<void(std::size_t done, std::size_t total)
 // every reading beside the paper's figure), DIR/runs.csv (every run) and, with `band`,
 // DIR/pheromone1.svg and pheromone2.svg: tau_min, tau_max and the trails' spread per iteration of
 // one run (seed 1, FR = CD, 5 UAVs) under the defaults and under the closest reading. Returns the
-// Markdown.
+// Markdown. With `shard`, the same files for the shard's readings alone, and DIR/shard.json
+// (experiments/readings_shard.h). Throws std::invalid_argument for a shard that holds no reading.
 std::string sweep_readings(const ReadingsOptions& options, const std::string& out_dir,
                            const ReadingsProgress& progress = {});
+
+// The shards' folders of one sweep put together: the same readings.md, readings.svg,
+// readings_rows.csv, runs.csv and pheromone figures as `sweep_readings(options)` unsharded would
+// write, apart from run times (the band's two runs are run here). Before anything is created,
+// throws std::invalid_argument (one line naming every problem) when a shard is missing, given
+// twice, did not finish, belongs to another sweep than `options` describe, or lacks runs, and
+// InputError for a folder without shard.json or with a malformed runs.csv.
+std::string merge_readings(const ReadingsOptions& options, const std::vector<std::string>& shard_dirs,
+                           const std::string& out_dir);
+
+// What shards of one sweep share (the reading set, runs, NN only, instance, solver options), as
+// recorded in each shard's shard.json.
+nlohmann::json readings_sweep_identity(const ReadingsOptions& options);
 
 }  // namespace uavcover

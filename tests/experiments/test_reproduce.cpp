@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -152,6 +153,87 @@ TEST(Readings, TinySweepRanksEveryReadingAndSharesUnchangedMmasRuns) {
   const CsvTable rows = read_csv_file(out / "readings_rows.csv");
   EXPECT_EQ(rows.rows.size(), 17U * 3);
   fs::remove_all(out);
+}
+
+std::string file_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// readings.md without what differs between runs: the wall time and the "MMAS time s" column.
+std::string without_times(const std::string& markdown) {
+  std::string text = std::regex_replace(markdown, std::regex("wall time [0-9.]+ s[^.]*"), "wall time ?");
+  return std::regex_replace(text, std::regex("\\| *[0-9.na/]+ \\|\n"), "| ? |\n");
+}
+
+// runs.csv without its time_s column.
+std::vector<std::vector<std::string>> runs_without_times(const fs::path& path) {
+  CsvTable table = read_csv_file(path);
+  const std::size_t time = table.column("time_s");
+  table.rows.insert(table.rows.begin(), table.header);
+  for (auto& row : table.rows) row.erase(row.begin() + static_cast<std::ptrdiff_t>(time));
+  return table.rows;
+}
+
+TEST(Readings, TwoShardsMergedAreTheUnshardedSweepAndMissingOrDuplicateShardsAreRefused) {
+  UAVCOVER_NEED_INSTANCE("ch150");
+  const fs::path root = fs::temp_directory_path() / "uavcover-readings-shard-test";
+  fs::remove_all(root);
+  ReadingsOptions options;
+  // Shard 1 holds readings 1 and 3, shard 2 reading 2, which shares reading 1's MMAS runs: the
+  // merge must list them once, under both readings, as the unsharded sweep does.
+  options.readings = reading_set("default,nn-rule=nearest-then-home,distances=floor");
+  options.runs = 1;
+  options.threads = 2;
+  options.solver_options.mmas.ants = 3;
+  options.solver_options.mmas.iterations = 3;
+  sweep_readings(options, (root / "whole").string());
+  for (int index : {1, 2}) {
+    ReadingsOptions shard = options;
+    shard.shard = Shard{index, 2};
+    sweep_readings(shard, (root / ("shard" + std::to_string(index))).string());
+    EXPECT_TRUE(fs::exists(root / ("shard" + std::to_string(index)) / "shard.json"));
+  }
+  EXPECT_EQ(read_csv_file(root / "shard2" / "readings_rows.csv").rows.size(), 17U);  // one reading
+
+  const std::string shard1 = (root / "shard1").string(), shard2 = (root / "shard2").string();
+  merge_readings(options, {shard2, shard1}, (root / "merged").string());
+  for (const char* name : {"readings_rows.csv", "readings.svg", "pheromone1.svg", "pheromone2.svg"}) {
+    EXPECT_EQ(file_text(root / "merged" / name), file_text(root / "whole" / name)) << name;
+  }
+  EXPECT_EQ(without_times(file_text(root / "merged" / "readings.md")),
+            without_times(file_text(root / "whole" / "readings.md")));
+  EXPECT_EQ(runs_without_times(root / "merged" / "runs.csv"), runs_without_times(root / "whole" / "runs.csv"));
+
+  // Refusals name the problem on one line and create no folder.
+  const auto refusal = [&](const std::vector<std::string>& shards, const ReadingsOptions& merge_options) {
+    const fs::path out = root / "refused";
+    std::string message;
+    try {
+      merge_readings(merge_options, shards, out.string());
+    } catch (const std::invalid_argument& e) {
+      message = e.what();
+    }
+    EXPECT_FALSE(fs::exists(out));
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+    return message;
+  };
+  EXPECT_NE(refusal({shard1}, options).find("shard 2/2 is missing"), std::string::npos);
+  fs::copy(root / "shard1", root / "shard1-copy");
+  EXPECT_NE(refusal({shard1, (root / "shard1-copy").string(), shard2}, options).find("shard 1/2 is given twice"),
+            std::string::npos);
+  ReadingsOptions other_runs = options;
+  other_runs.runs = 2;
+  EXPECT_NE(refusal({shard1, shard2}, other_runs).find("belongs to another sweep: its runs differ"),
+            std::string::npos);
+  // A shard the scheduler killed still says running.
+  const std::string manifest = file_text(root / "shard2" / "shard.json");
+  std::ofstream(root / "shard2" / "shard.json", std::ios::binary)
+      << std::regex_replace(manifest, std::regex("\"complete\""), "\"running\"");
+  EXPECT_NE(refusal({shard1, shard2}, options).find("did not finish"), std::string::npos);
+  fs::remove_all(root);
 }
 
 TEST(Reproduce, QuickTable3WritesEveryOutputAndMmasNeverTrailsNn) {
