@@ -340,6 +340,37 @@ TEST(CliReproduce, QuickTable3EndToEnd) {
   EXPECT_NE(html.find("</html>"), std::string::npos);
 }
 
+// The shard and merge plumbing of the readings sweep (the merge's equality with the unsharded sweep
+// on ch150: tests/experiments/test_reproduce.cpp).
+TEST(CliReproduce, ReadingsShardsMergeAndAMissingShardIsRefusedWithoutAFolder) {
+  TempFolder dir;
+  const std::string sweep = "reproduce --readings default,nn-rule=nearest-then-home,alpha=0 --runs 1 --iterations 2 "
+                            "--ants 3 --threads 1 --quiet --instance gen:uniform:150:1 ";
+  ASSERT_EQ(run_cli(sweep + "--out " + quoted(dir / "whole"), dir).status, 0);
+  for (const char* shard : {"1", "2"}) {
+    const CliResult result =
+        run_cli(sweep + "--shard " + shard + "/2 --out " + quoted(dir / (std::string("shard") + shard)), dir);
+    ASSERT_EQ(result.status, 0) << result.err;
+  }
+  const CliResult merged = run_cli(
+      sweep + "--merge " + quoted(dir / "shard1") + " " + quoted(dir / "shard2") + " --out " + quoted(dir / "merged"),
+      dir);
+  ASSERT_EQ(merged.status, 0) << merged.err;
+  EXPECT_EQ(read_text(dir / "merged/readings_rows.csv"), read_text(dir / "whole/readings_rows.csv"));
+  EXPECT_EQ(read_text(dir / "merged/readings.svg"), read_text(dir / "whole/readings.svg"));
+
+  const CliResult missing = run_cli(sweep + "--merge " + quoted(dir / "shard1") + " --out " + quoted(dir / "m2"), dir);
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(line_count(missing.err), 1) << missing.err;
+  EXPECT_NE(missing.err.find("shard 2/2 is missing"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(dir / "m2"));
+  const CliResult too_many = run_cli(sweep + "--shard 4/4 --out " + quoted(dir / "s4"), dir);
+  EXPECT_EQ(too_many.status, 2);
+  EXPECT_NE(too_many.err.find("holds no reading"), std::string::npos) << too_many.err;
+  EXPECT_FALSE(fs::exists(dir / "s4"));
+  EXPECT_EQ(run_cli("reproduce --quick --shard 1/2 --out " + quoted(dir / "t"), dir).status, 2);
+}
+
 TEST(CliCompare, HeuristicsAgainstTheExactOracleOnTinySubsamples) {
   TempFolder dir;
   const CliResult result = run_cli("compare gen:uniform:100:5 --subsample 8 --samples 4 --uavs 2 --range CD --solvers nn,exact-dp "
