@@ -263,7 +263,6 @@ std::string pheromone_band_svg(const std::vector<TraceRow>& trace, const std::st
   return svg_line_chart(chart);
 }
 
-
 // What a sweep runs: its rows, one configuration per reading, the instance under each distance
 // convention, and every distinct (key, row, seed) once, in the order runs.csv lists them.
 struct SweepPlan {
@@ -674,7 +673,7 @@ std::string merge_readings(const ReadingsOptions& options, const std::vector<std
     wall_s += manifests[s].wall_s;
   }
   std::vector<SweepRun> results(plan.jobs.size());
-  std::size_t missing = 0;
+  std::size_t missing = 0, interrupted = 0;
   std::string first_missing;
   for (std::size_t k = 0; k < plan.jobs.size(); ++k) {
     const SweepJob& job = plan.jobs[k];
@@ -691,13 +690,16 @@ std::string merge_readings(const ReadingsOptions& options, const std::vector<std
       first_missing = job.solver + " seed " + std::to_string(job.seed) + " on table " + std::to_string(row.table) +
                       ", " + std::to_string(row.uavs) + " UAVs for " + whole.readings[job.config].name();
     }
-    if (have && results[k].interrupted) problems.push_back("a run in the shards was interrupted: run its shard again");
+    if (have && results[k].interrupted) ++interrupted;
   }
   if (missing > 0) {
     problems.push_back("the shards' runs.csv files lack " + std::to_string(missing) + " run(s) of the sweep, first: " +
                        first_missing);
   }
-  if (!problems.empty()) refuse({problems.front()});
+  if (interrupted > 0) {
+    problems.push_back(std::to_string(interrupted) + " run(s) in the shards' runs.csv were interrupted: run their shards again");
+  }
+  if (!problems.empty()) refuse(problems);
 
   fs::create_directories(out_dir);
   OutputBatch outputs;

@@ -228,6 +228,12 @@ TEST(Readings, TwoShardsMergedAreTheUnshardedSweepAndMissingOrDuplicateShardsAre
   other_runs.runs = 2;
   EXPECT_NE(refusal({shard1, shard2}, other_runs).find("belongs to another sweep: its runs differ"),
             std::string::npos);
+  // A runs.csv that lost its last run (an edit, a partial copy).
+  const std::string runs = file_text(root / "shard1" / "runs.csv");
+  std::ofstream(root / "shard1-copy" / "runs.csv", std::ios::binary)
+      << runs.substr(0, runs.rfind('\n', runs.size() - 2) + 1);
+  EXPECT_NE(refusal({(root / "shard1-copy").string(), shard2}, options).find("lack 1 run(s) of the sweep"),
+            std::string::npos);
   // A shard the scheduler killed still says running.
   const std::string manifest = file_text(root / "shard2" / "shard.json");
   std::ofstream(root / "shard2" / "shard.json", std::ios::binary)
