@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "tests/text_file.h"
+
 namespace uavcover::testing {
 
 struct CliResult {
@@ -16,13 +18,6 @@ struct CliResult {
   std::string out;
   std::string err;
 };
-
-inline std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // A path as one shell word for run_cli (the test folders hold no single quotes).
 inline std::string quoted(const std::string& path) { return "'" + path + "'"; }

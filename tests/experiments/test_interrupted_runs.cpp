@@ -13,18 +13,14 @@
 #include "experiments/compare.h"
 #include "experiments/reproduce.h"
 #include "reports/csv.h"
+#include "tests/text_file.h"
 
 namespace uavcover {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::read_text;
 
 const std::string kTiny = std::string(UAVCOVER_TEST_DATA_DIR) + "/tsplib/euc_tiny.tsp";
 

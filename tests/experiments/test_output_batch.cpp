@@ -16,18 +16,14 @@
 #include <thread>
 
 #include "experiments/output_batch.h"
+#include "tests/text_file.h"
 
 namespace uavcover {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::read_text;
 
 TEST(OutputBatch, SigtermBetweenTwoRenamesWaitsUntilTheLastOne) {
   const fs::path dir = fs::temp_directory_path() / ("uavcover-batch-sigterm-" + std::to_string(getpid()));

@@ -19,6 +19,7 @@
 #include "reports/atomic_file.h"
 #include "reports/output_paths.h"
 #include "temp_folder.h"
+#include "tests/text_file.h"
 
 namespace uavcover {
 namespace {
@@ -26,12 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 using test_support::TempFolder;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using testing::read_text;
 
 int temporaries_of(const fs::path& target) {
   int count = 0;
