@@ -214,6 +214,10 @@ Instance InstanceBuilder::build_from(std::optional<DistanceMatrix>& distances) c
   } else {
     throw std::invalid_argument("an instance without coordinates needs a distance matrix");
   }
+  if (instance.matrix_) {
+    instance.table_ = instance.matrix_->data();
+    instance.table_stride_ = static_cast<std::size_t>(instance.matrix_->cols());
+  }
 
   std::unordered_set<SourceId> seen;
   instance.total_score_ = 0;

@@ -54,7 +54,11 @@ class Instance {
   std::optional<NodeIndex> target_with_source_id(SourceId id) const;
 
   Distance distance(NodeIndex from, NodeIndex to) const {
-    if (matrix_) return (*matrix_)(from, to);
+    // The kept table is read through a raw pointer: this is the solvers' innermost call, and going
+    // through the shared_ptr and Eigen's accessor cost up to a quarter of mmas-ls's move sweeps.
+    if (table_ != nullptr) [[likely]] {
+      return table_[static_cast<std::size_t>(from) * table_stride_ + static_cast<std::size_t>(to)];
+    }
     return rule_distance(from, to);
   }
   // True when the distances are an explicit matrix (from the file or the builder), not a rule on
@@ -106,6 +110,9 @@ class Instance {
   std::vector<SourceId> source_ids_;
   std::optional<DistanceRule> rule_;                 // coordinate instances
   std::shared_ptr<const DistanceMatrix> matrix_;     // explicit instances, small coordinate ones
+  // matrix_'s row-major data (shared by every copy, so valid as long as matrix_), or null.
+  const Distance* table_ = nullptr;
+  std::size_t table_stride_ = 0;
   int uavs_ = 1;
   Distance flight_range_ = 0.0;
   bool closed_tours_ = true;
