@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 
+#include "tests/temp_folder.h"
 #include "tests/text_file.h"
 
 namespace uavcover::testing {
@@ -22,24 +23,6 @@ struct CliResult {
 // A path as one shell word for run_cli (the test folders hold no single quotes).
 inline std::string quoted(const std::string& path) { return "'" + path + "'"; }
 inline std::string quoted(const std::filesystem::path& path) { return quoted(path.string()); }
-
-// A fresh folder under the system temp dir, removed with the object.
-class TempFolder {
- public:
-  TempFolder() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "uavcover-cli-XXXXXX").string();
-    path_ = mkdtemp(pattern.data());
-  }
-  ~TempFolder() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-  std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
- private:
-  std::filesystem::path path_;
-};
 
 // `arguments` is a shell fragment (quote paths yourself). Runs with the repository as working folder.
 inline CliResult run_cli(const std::string& arguments, const TempFolder& scratch) {

@@ -5,13 +5,13 @@
 #include <stdexcept>
 
 #include "experiments/compare.h"
-#include "tests/reports/temp_folder.h"
+#include "tests/temp_folder.h"
 #include "tests/benchmark_data.h"
 
 namespace uavcover {
 namespace {
 
-using test_support::TempFolder;
+using testing::TempFolder;
 
 CompareOptions tiny_comparison() {
   CompareOptions options;

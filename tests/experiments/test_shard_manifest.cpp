@@ -6,13 +6,13 @@
 #include "experiments/shard_manifest.h"
 #include "instances/input_error.h"
 #include "tests/experiments/chao_fixture.h"
-#include "tests/reports/temp_folder.h"
+#include "tests/temp_folder.h"
 #include "tests/benchmark_data.h"
 
 namespace uavcover {
 namespace {
 
-using test_support::TempFolder;
+using testing::TempFolder;
 using test_support::write_chao_data;
 
 // Runs shard i/N of the options' benchmark the way `uavcover benchmark` does and returns the

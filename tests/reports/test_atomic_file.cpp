@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "reports/atomic_file.h"
-#include "temp_folder.h"
+#include "tests/temp_folder.h"
 
 namespace uavcover {
 namespace {
@@ -27,7 +27,7 @@ std::vector<std::string> names_in(const std::filesystem::path& folder) {
 }
 
 TEST(AtomicFile, WritesTheContentAndLeavesNoTemporaryFile) {
-  const test_support::TempFolder folder;
+  const testing::TempFolder folder;
   const auto path = folder.path() / "out.csv";
   const std::string content = std::string("a,b\n1,2\n") + std::string(100000, 'x') + '\0' + "tail";
   write_file_atomically(path, content);
@@ -36,7 +36,7 @@ TEST(AtomicFile, WritesTheContentAndLeavesNoTemporaryFile) {
 }
 
 TEST(AtomicFile, ReplacesAnExistingFile) {
-  const test_support::TempFolder folder;
+  const testing::TempFolder folder;
   const auto path = folder.path() / "out.json";
   write_file_atomically(path, "first version, longer than the second");
   write_file_atomically(path, "second");
@@ -45,7 +45,7 @@ TEST(AtomicFile, ReplacesAnExistingFile) {
 }
 
 TEST(AtomicFile, ErrorsNameThePathAndLeaveNothing) {
-  const test_support::TempFolder folder;
+  const testing::TempFolder folder;
   const auto path = folder.path() / "missing-folder" / "out.svg";
   try {
     write_file_atomically(path, "text");
@@ -57,7 +57,7 @@ TEST(AtomicFile, ErrorsNameThePathAndLeaveNothing) {
 }
 
 TEST(AtomicFile, ANameTakenByAFolderIsAnErrorAndLeavesNoTemporaryFile) {
-  const test_support::TempFolder folder;
+  const testing::TempFolder folder;
   const auto path = folder.path() / "taken";
   std::filesystem::create_directories(path / "inside");
   EXPECT_THROW(write_file_atomically(path, "text"), std::runtime_error);

@@ -6,7 +6,7 @@
 
 #include "instances/input_error.h"
 #include "reports/csv.h"
-#include "temp_folder.h"
+#include "tests/temp_folder.h"
 #include "tests/benchmark_data.h"
 
 namespace uavcover {
@@ -93,7 +93,7 @@ TEST(Csv, WriterRejectsRowsOfTheWrongWidth) {
 }
 
 TEST(Csv, ReadsAFile) {
-  const test_support::TempFolder folder;
+  const testing::TempFolder folder;
   const auto path = folder.path() / "shard.csv";
   std::ofstream(path) << "instance,score\np4.2.a,206\n";
   const CsvTable table = read_csv_file(path);

@@ -18,14 +18,14 @@
 
 #include "reports/atomic_file.h"
 #include "reports/output_paths.h"
-#include "temp_folder.h"
+#include "tests/temp_folder.h"
 #include "tests/text_file.h"
 
 namespace uavcover {
 namespace {
 
 namespace fs = std::filesystem;
-using test_support::TempFolder;
+using testing::TempFolder;
 
 using testing::read_text;
 

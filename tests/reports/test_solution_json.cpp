@@ -5,7 +5,7 @@
 
 #include "models/solution.h"
 #include "reports/solution_json.h"
-#include "temp_folder.h"
+#include "tests/temp_folder.h"
 #include "validation/solution_file.h"
 
 namespace uavcover {
@@ -121,7 +121,7 @@ TEST(SolutionJson, RoundTripsThroughTheReader) {
 
 TEST(SolutionJson, WrittenFileReadsBack) {
   const Instance instance = pentagon(2, 9.0);
-  const test_support::TempFolder folder;
+  const testing::TempFolder folder;
   const std::filesystem::path path = folder.path() / "solution.json";
   write_solution_json(path, solution_to_json(instance, result_with({{4, 3}, {1}}), "nn", {}, 3));
   const SolutionFile file = read_solution_file(path);
