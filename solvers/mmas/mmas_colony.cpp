@@ -4,8 +4,12 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
+#include "solvers/neighbour_lists.h"
 #include "solvers/working_memory.h"
 
 namespace uavcover {
@@ -42,16 +46,36 @@ std::size_t roulette_pick(const double* weight_row, const NodeIndex* candidates,
 
 }  // namespace
 
+bool mmas_candidate_restricted(const Instance& instance) {
+  return instance.num_targets() > kMmasFullScanMaxTargets;
+}
+
+double colony_memory_bytes(const Instance& instance) {
+  if (!mmas_candidate_restricted(instance)) return kColonyMatrices * dense_matrix_bytes(instance.num_nodes());
+  const double nodes = instance.num_nodes();
+  // At most kMmasCandidateArcs arcs per node plus the start depot's row of every target.
+  const double arcs = nodes * (kMmasCandidateArcs + 1.0);
+  constexpr double kArcBytes = sizeof(NodeIndex) + 5.0 * sizeof(double);
+  // The neighbour lists while the rows are built, and per node a row start, d(j, end), a
+  // construction target and its flag.
+  const double lists = nodes * (kMmasCandidateArcs * sizeof(NodeIndex) + sizeof(std::size_t));
+  const double per_node = nodes * (sizeof(std::size_t) + sizeof(Distance) + sizeof(NodeIndex) + 1.0);
+  return arcs * kArcBytes + lists + per_node;
+}
+
 void check_colony_memory(const Instance& instance) {
-  const double bytes = kColonyMatrices * dense_matrix_bytes(instance.num_nodes());
+  const double bytes = colony_memory_bytes(instance);
   if (bytes <= kWorkingMemoryLimitBytes) return;
-  char text[320];
+  const std::string arcs = mmas_candidate_restricted(instance)
+                               ? std::to_string(kMmasCandidateArcs) + " candidate arcs per node"
+                               : "every arc (" + std::to_string(kColonyMatrices) + " n x n tables)";
+  char text[360];
   std::snprintf(text, sizeof text,
-                "mmas keeps %d tables of %d x %d doubles for '%s', about %.1f GiB, above the %.0f GiB limit of a "
-                "solver's working memory: use --subsample (at most about %.0f nodes) or the nn solver",
-                kColonyMatrices, instance.num_nodes(), instance.num_nodes(), instance.name().c_str(),
-                bytes / double(1ull << 30), kWorkingMemoryLimitBytes / double(1ull << 30),
-                std::floor(std::sqrt(kWorkingMemoryLimitBytes / (8.0 * kColonyMatrices))));
+                "mmas keeps trails on %s for the %d nodes of '%s', about %.1f GiB, above the %.0f GiB limit of a "
+                "solver's working memory: use --subsample or the nn solver",
+                arcs.c_str(),
+                instance.num_nodes(), instance.name().c_str(), bytes / double(1ull << 30),
+                kWorkingMemoryLimitBytes / double(1ull << 30));
   throw std::invalid_argument(text);
 }
 
@@ -60,6 +84,7 @@ void AntSolution::clear() {
   route_ends.clear();
   score = 0;
   distance = 0.0;
+  fallback_steps = 0;
 }
 
 Solution AntSolution::to_solution() const {
@@ -78,19 +103,12 @@ MmasColony::MmasColony(const Instance& instance, const MmasParams& params)
     : instance_(instance),
       params_(params),
       num_nodes_(static_cast<std::size_t>(instance.num_nodes())),
-      matrix_((check_colony_memory(instance), instance.dense_distances())),
-      distances_(matrix_.data()) {
+      restricted_(mmas_candidate_restricted(instance)) {
+  check_colony_memory(instance);
   const NodeIndex end = instance.end_depot();
   to_end_.resize(num_nodes_);
   for (NodeIndex node = 0; node <= end; ++node)
     to_end_[static_cast<std::size_t>(node)] = instance.distance(node, end);
-
-  detours_.resize(num_nodes_ * num_nodes_);
-  for (std::size_t from = 0; from < num_nodes_; ++from) {
-    for (std::size_t to = 0; to < num_nodes_; ++to) {
-      detours_[from * num_nodes_ + to] = distances_[from * num_nodes_ + to] + to_end_[to];
-    }
-  }
 
   Score largest_score = 0;
   for (NodeIndex target = instance.first_target(); target <= instance.last_target(); ++target) {
@@ -100,33 +118,125 @@ MmasColony::MmasColony(const Instance& instance, const MmasParams& params)
       construction_targets_.push_back(target);
     }
   }
+  largest_score_ = largest_score;
 
-  // eta = 1/d (Sec. 4.4), scaled by the smallest positive distance d_ref: a constant factor cancels
-  // in Eq. 1, and the scaling keeps eta^beta far from overflow and underflow whatever the units.
-  // A zero distance (coincident points) counts as d_ref / 1000, so a free target is all but sure to
-  // be taken next.
-  double reference = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < num_nodes_ * num_nodes_; ++k) {
-    if (distances_[k] > 0.0) reference = std::min(reference, distances_[k]);
-  }
-  if (!std::isfinite(reference)) reference = 1.0;
-  const double zero_distance = reference * 1e-3;
-
-  heuristic_power_.assign(num_nodes_ * num_nodes_, 0.0);
-  for (NodeIndex from = 0; from <= end; ++from) {
-    for (NodeIndex to = instance.first_target(); to <= instance.last_target(); ++to) {
-      double eta = reference / std::max(distances_[index(from, to)], zero_distance);
-      if (params_.heuristic == MmasHeuristic::score_per_distance && largest_score > 0) {
-        // s_j / d_ij; with unit scores the factor is 1 and eta is the paper's 1/d.
-        eta *= static_cast<double>(instance.score(to)) / static_cast<double>(largest_score);
+  if (restricted_) {
+    build_candidate_rows();
+  } else {
+    matrix_ = instance.dense_distances();
+    distances_ = matrix_.data();
+    detours_.resize(num_nodes_ * num_nodes_);
+    for (std::size_t from = 0; from < num_nodes_; ++from) {
+      for (std::size_t to = 0; to < num_nodes_; ++to) {
+        detours_[from * num_nodes_ + to] = distances_[from * num_nodes_ + to] + to_end_[to];
       }
-      heuristic_power_[index(from, to)] = std::pow(eta, params_.beta);
+    }
+
+    double reference = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < num_nodes_ * num_nodes_; ++k) {
+      if (distances_[k] > 0.0) reference = std::min(reference, distances_[k]);
+    }
+    set_heuristic_reference(reference);
+
+    heuristic_power_.assign(num_nodes_ * num_nodes_, 0.0);
+    for (NodeIndex from = 0; from <= end; ++from) {
+      for (NodeIndex to = instance.first_target(); to <= instance.last_target(); ++to) {
+        heuristic_power_[index(from, to)] = heuristic_power(distances_[index(from, to)], to);
+      }
     }
   }
 
   const Score total = instance.total_score();
   cost_floor_ = total > 0 ? params_.cost_floor / static_cast<double>(total) : 1.0;
   fill_trails(1.0);
+}
+
+void MmasColony::set_heuristic_reference(double smallest_positive_distance) {
+  // eta = 1/d (Sec. 4.4), scaled by the smallest positive distance d_ref: a constant factor cancels
+  // in Eq. 1, and the scaling keeps eta^beta far from overflow and underflow whatever the units.
+  // A zero distance (coincident points) counts as d_ref / 1000, so a free target is all but sure to
+  // be taken next.
+  reference_distance_ = std::isfinite(smallest_positive_distance) ? smallest_positive_distance : 1.0;
+  zero_distance_ = reference_distance_ * 1e-3;
+}
+
+double MmasColony::heuristic_power(Distance distance, NodeIndex to) const {
+  double eta = reference_distance_ / std::max(distance, zero_distance_);
+  if (params_.heuristic == MmasHeuristic::score_per_distance && largest_score_ > 0) {
+    // s_j / d_ij; with unit scores the factor is 1 and eta is the paper's 1/d.
+    eta *= static_cast<double>(instance_.score(to)) / static_cast<double>(largest_score_);
+  }
+  return std::pow(eta, params_.beta);
+}
+
+void MmasColony::build_candidate_rows() {
+  const Instance& instance = instance_;
+  std::vector<char> constructible(num_nodes_, 0);
+  for (const NodeIndex target : construction_targets_) constructible[static_cast<std::size_t>(target)] = 1;
+  row_begin_.assign(num_nodes_ + 1, 0);
+  arc_head_.reserve(construction_targets_.size() * (kMmasCandidateArcs + 1));
+
+  // The start depot's row: every target an ant may visit, by index (arc() searches it by halving).
+  arc_head_ = construction_targets_;
+  row_begin_[1] = arc_head_.size();
+  // Every other node an ant can stand on: its nearest targets, those an ant may visit. The end
+  // depot and the targets no ant visits keep empty rows.
+  const bool indexed = NeighbourLists::applies(instance);
+  std::optional<NeighbourLists> lists;
+  if (indexed) lists.emplace(instance, kMmasCandidateArcs);
+  std::vector<std::pair<Distance, NodeIndex>> nearest;
+  for (NodeIndex node = 1; node < instance.end_depot(); ++node) {
+    if (constructible[static_cast<std::size_t>(node)]) {
+      if (indexed) {
+        for (const NodeIndex target : lists->of(node)) {
+          if (constructible[static_cast<std::size_t>(target)]) arc_head_.push_back(target);
+        }
+      } else {
+        // No spatial index for this distance rule (explicit matrix, GEO): one pass over the
+        // targets per node, O(n^2) distances.
+        nearest.clear();
+        for (const NodeIndex target : construction_targets_) {
+          if (target != node) nearest.emplace_back(instance.distance(node, target), target);
+        }
+        const std::size_t keep = std::min(nearest.size(), static_cast<std::size_t>(kMmasCandidateArcs));
+        std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep), nearest.end());
+        for (std::size_t k = 0; k < keep; ++k) arc_head_.push_back(nearest[k].second);
+      }
+    }
+    row_begin_[static_cast<std::size_t>(node) + 1] = arc_head_.size();
+  }
+  row_begin_[num_nodes_] = arc_head_.size();
+  lists.reset();
+
+  const std::size_t arcs = arc_head_.size();
+  arc_distance_.resize(arcs);
+  detours_.resize(arcs);
+  double reference = std::numeric_limits<double>::infinity();
+  for (std::size_t from = 0; from < num_nodes_; ++from) {
+    for (std::size_t a = row_begin_[from]; a < row_begin_[from + 1]; ++a) {
+      const NodeIndex to = arc_head_[a];
+      arc_distance_[a] = instance.distance(static_cast<NodeIndex>(from), to);
+      detours_[a] = arc_distance_[a] + to_end_[static_cast<std::size_t>(to)];
+      if (arc_distance_[a] > 0.0) reference = std::min(reference, arc_distance_[a]);
+    }
+  }
+  set_heuristic_reference(reference);
+  heuristic_power_.resize(arcs);
+  for (std::size_t a = 0; a < arcs; ++a) heuristic_power_[a] = heuristic_power(arc_distance_[a], arc_head_[a]);
+}
+
+std::ptrdiff_t MmasColony::arc(NodeIndex from, NodeIndex to) const {
+  const auto begin = arc_head_.begin() + static_cast<std::ptrdiff_t>(row_begin_[static_cast<std::size_t>(from)]);
+  const auto end = arc_head_.begin() + static_cast<std::ptrdiff_t>(row_begin_[static_cast<std::size_t>(from) + 1]);
+  // The start depot's row is ordered by target, the others (a few arcs) by distance.
+  const auto found = from == Instance::start_depot() ? std::lower_bound(begin, end, to) : std::find(begin, end, to);
+  return found != end && *found == to ? found - arc_head_.begin() : -1;
+}
+
+double MmasColony::trail(NodeIndex from, NodeIndex to) const {
+  if (!restricted_) return trails_[index(from, to)];
+  const std::ptrdiff_t at = arc(from, to);
+  return at < 0 ? 0.0 : trails_[static_cast<std::size_t>(at)];
 }
 
 double MmasColony::cost(Score visited_score) const {
@@ -138,8 +248,8 @@ double MmasColony::cost(Score visited_score) const {
 }
 
 void MmasColony::fill_trails(double tau) {
-  trails_.assign(num_nodes_ * num_nodes_, tau);
-  weights_.resize(num_nodes_ * num_nodes_);
+  trails_.assign(heuristic_power_.size(), tau);
+  weights_.resize(heuristic_power_.size());
   refresh_weights();
 }
 
@@ -154,8 +264,19 @@ NodeIndex MmasColony::trail_node(NodeIndex node) const {
 void MmasColony::deposit_on(NodeIndex from, NodeIndex to, double amount) {
   from = trail_node(from);
   to = trail_node(to);
-  trails_[index(from, to)] += amount;
-  if (params_.trails == MmasTrails::symmetric) trails_[index(to, from)] += amount;
+  if (!restricted_) {
+    trails_[index(from, to)] += amount;
+    if (params_.trails == MmasTrails::symmetric) trails_[index(to, from)] += amount;
+    return;
+  }
+  // Candidate-restricted: an edge outside the candidate arcs (a fallback step, a return leg with
+  // directed trails) has no trail to deposit on.
+  const auto deposit_on_arc = [&](NodeIndex tail, NodeIndex head) {
+    const std::ptrdiff_t at = arc(tail, head);
+    if (at >= 0) trails_[static_cast<std::size_t>(at)] += amount;
+  };
+  deposit_on_arc(from, to);
+  if (params_.trails == MmasTrails::symmetric) deposit_on_arc(to, from);
 }
 
 void MmasColony::update_trails(const AntSolution& solution, double deposit, double tau_min,
@@ -212,10 +333,14 @@ double MmasColony::max_trail() const { return *std::max_element(trails_.begin(),
 
 MmasColony::TrailSpread MmasColony::trail_spread() const {
   std::vector<double> values;
-  values.reserve(num_nodes_ * num_nodes_);
-  for (NodeIndex from = 0; from <= instance_.end_depot(); ++from) {
-    for (NodeIndex to = instance_.first_target(); to <= instance_.last_target(); ++to) {
-      if (from != to) values.push_back(trails_[index(from, to)]);
+  if (restricted_) {
+    values = trails_;  // every candidate arc leads into a target from another node
+  } else {
+    values.reserve(num_nodes_ * num_nodes_);
+    for (NodeIndex from = 0; from <= instance_.end_depot(); ++from) {
+      for (NodeIndex to = instance_.first_target(); to <= instance_.last_target(); ++to) {
+        if (from != to) values.push_back(trails_[index(from, to)]);
+      }
     }
   }
   if (values.empty()) return {0.0, 0.0, 0.0, 0.0};
@@ -230,10 +355,15 @@ AntScratch MmasColony::make_scratch() const {
   AntScratch scratch;
   scratch.candidates.resize(construction_targets_.size());
   scratch.visited.assign(num_nodes_, 0);
+  if (restricted_) scratch.row_choices.resize(construction_targets_.size());
   return scratch;
 }
 
 void MmasColony::construct(Rng& rng, AntScratch& scratch, AntSolution& out) const {
+  if (restricted_) {
+    construct_restricted(rng, scratch, out);
+    return;
+  }
   out.clear();
   out.targets.reserve(construction_targets_.size());
   out.route_ends.reserve(static_cast<std::size_t>(instance_.uavs()));
@@ -323,6 +453,95 @@ void MmasColony::construct(Rng& rng, AntScratch& scratch, AntSolution& out) cons
     }
     // No target at all: a later UAV, with the same range from the same depot, would find none
     // either.
+    if (current == Instance::start_depot()) break;
+    out.route_ends.push_back(static_cast<int>(out.targets.size()));
+    out.distance += flown + to_end_[static_cast<std::size_t>(current)];
+  }
+}
+
+void MmasColony::construct_restricted(Rng& rng, AntScratch& scratch, AntSolution& out) const {
+  out.clear();
+  out.targets.reserve(construction_targets_.size());
+  out.route_ends.reserve(static_cast<std::size_t>(instance_.uavs()));
+  std::fill(scratch.visited.begin(), scratch.visited.end(), 0);
+  NodeIndex* const pool = scratch.candidates.data();
+  NodeIndex* const choices = scratch.row_choices.data();
+  const auto visited = [&](NodeIndex node) { return scratch.visited[static_cast<std::size_t>(node)] != 0; };
+  // The range test of construct(), on the same detour sums.
+  const Distance range = instance_.flight_range();
+  const Distance limit = range + kRangeRelativeTolerance * range + kRangeAbsoluteTolerance;
+  const Distance surely_fits = limit - 1e-12 * limit;
+
+  for (int uav = 0; uav < instance_.uavs(); ++uav) {
+    // The UAV's pool for the fallback: the targets not yet visited; those found out of reach
+    // leave it for the rest of the flight (as in construct(), by the triangle inequality).
+    std::size_t count = 0;
+    for (const NodeIndex target : construction_targets_) {
+      pool[count] = target;
+      count += visited(target) ? 0 : 1;
+    }
+    if (count == 0) break;
+
+    NodeIndex current = Instance::start_depot();
+    Distance flown = 0.0;
+    while (true) {
+      // Eq. 1 over the current node's candidate arcs that lead to an unvisited target in reach.
+      const std::size_t begin = row_begin_[static_cast<std::size_t>(current)];
+      const std::size_t row_size = row_begin_[static_cast<std::size_t>(current) + 1] - begin;
+      const NodeIndex* const heads = arc_head_.data() + begin;
+      const Distance* const detour_row = detours_.data() + begin;
+      const double* const weight_row = weights_.data() + begin;
+      std::size_t fitting = 0;
+      double total = 0.0;
+      for (std::size_t a = 0; a < row_size; ++a) {
+        const bool fits = !visited(heads[a]) && flown + detour_row[a] <= surely_fits;
+        total += fits ? weight_row[a] : 0.0;
+        choices[fitting] = static_cast<NodeIndex>(a);
+        fitting += fits ? 1 : 0;
+      }
+
+      NodeIndex next = -1;
+      Distance step = 0.0;
+      if (fitting > 0) {
+        std::size_t chosen = 0;
+        if (total > 0.0 && total < std::numeric_limits<double>::infinity()) {
+          chosen = roulette_pick(weight_row, choices, fitting, rng.uniform() * total);
+        } else {  // every weight underflowed (or overflowed): the nearest, as in construct()
+          const Distance* const distance_row = arc_distance_.data() + begin;
+          for (std::size_t other = 1; other < fitting; ++other) {
+            if (distance_row[choices[other]] < distance_row[choices[chosen]]) chosen = other;
+          }
+        }
+        const std::size_t at = begin + static_cast<std::size_t>(choices[chosen]);
+        next = arc_head_[at];
+        step = arc_distance_[at];
+      } else {
+        // No candidate arc fits: the nearest feasible unvisited target (the first of equally near
+        // ones in the pool), or home when there is none. A departure from the paper, only here.
+        std::size_t kept = 0;
+        Distance nearest = std::numeric_limits<Distance>::infinity();
+        for (std::size_t k = 0; k < count; ++k) {
+          const NodeIndex target = pool[k];
+          if (visited(target)) continue;
+          const Distance distance = instance_.distance(current, target);
+          if (!(flown + (distance + to_end_[static_cast<std::size_t>(target)]) <= surely_fits)) continue;
+          pool[kept++] = target;
+          if (distance < nearest) {
+            nearest = distance;
+            next = target;
+          }
+        }
+        count = kept;
+        if (next < 0) break;  // back to the depot
+        step = nearest;
+        ++out.fallback_steps;
+      }
+      scratch.visited[static_cast<std::size_t>(next)] = 1;
+      out.targets.push_back(next);
+      out.score += instance_.score(next);
+      flown += step;
+      current = next;
+    }
     if (current == Instance::start_depot()) break;
     out.route_ends.push_back(static_cast<int>(out.targets.size()));
     out.distance += flown + to_end_[static_cast<std::size_t>(current)];

@@ -118,6 +118,12 @@ SolveResult MmasSolver::solve(const Instance& instance, SolveContext& context) {
   std::vector<AntSolution> ants(static_cast<std::size_t>(params_.ants));
   std::vector<AntScratch> scratch(static_cast<std::size_t>(workers), colony.make_scratch());
   std::atomic<int> next_ant{0};
+  // Above the switch an iteration can take long (many targets per ant): the ants check the
+  // deadline themselves, and an iteration cut short is dropped whole, so that what a run returns
+  // is the result of its completed iterations (the same for every thread count).
+  const bool restricted = colony.candidate_restricted();
+  std::atomic<bool> iteration_cut{false};
+  long long fallback_steps = 0;
   const auto build_ant = [&](int worker, int ant) {
     // Each ant draws from its own stream, so the thread that builds it does not matter.
     Rng rng = Rng::derive(context.seed, static_cast<std::uint64_t>(iteration),
@@ -126,8 +132,13 @@ SolveResult MmasSolver::solve(const Instance& instance, SolveContext& context) {
                      ants[static_cast<std::size_t>(ant)]);
   };
   AntWorkers pool(workers, [&](int worker) {
-    for (int ant; (ant = next_ant.fetch_add(1, std::memory_order_relaxed)) < params_.ants;)
+    for (int ant; (ant = next_ant.fetch_add(1, std::memory_order_relaxed)) < params_.ants;) {
+      if (restricted && context.deadline.expired()) {
+        iteration_cut.store(true, std::memory_order_relaxed);
+        break;
+      }
       build_ant(worker, ant);
+    }
   });
 
   // A new best solution; under --tau-max-rule best it also raises the trail limits.
@@ -167,6 +178,10 @@ SolveResult MmasSolver::solve(const Instance& instance, SolveContext& context) {
     std::size_t iteration_best = 0;  // ties go to the lowest ant index
     if (every_ant) {
       for (int ant = 0; ant < params_.ants; ++ant) {
+        if (restricted && context.deadline.expired()) {  // the trails have moved: stop here
+          iteration_cut.store(true, std::memory_order_relaxed);
+          break;
+        }
         build_ant(0, ant);
         const auto k = static_cast<std::size_t>(ant);
         if (ant == 0 || is_better(ants[k].objective(), ants[iteration_best].objective()))
@@ -174,9 +189,17 @@ SolveResult MmasSolver::solve(const Instance& instance, SolveContext& context) {
         take_if_better(ants[iteration_best]);
         update_trails(&ants[params_.deposit == MmasDeposit::own_route ? k : iteration_best], 1);
       }
+      if (iteration_cut.load(std::memory_order_relaxed)) {
+        result.stats.interrupted = true;
+        break;
+      }
     } else {
       next_ant.store(0, std::memory_order_relaxed);
       pool.run();
+      if (iteration_cut.load(std::memory_order_relaxed)) {
+        result.stats.interrupted = true;
+        break;
+      }
       // A sequential scan in ant order: is_better's distance tolerance is not transitive, so only
       // this order gives the same pick for every thread count.
       for (std::size_t k = 1; k < ants.size(); ++k) {
@@ -192,6 +215,7 @@ SolveResult MmasSolver::solve(const Instance& instance, SolveContext& context) {
       }
     }
     iterations_done = iteration;
+    for (const AntSolution& ant : ants) fallback_steps += ant.fallback_steps;
 
     const AntSolution& winner = ants[iteration_best];
     if (context.trace != nullptr) {
@@ -223,6 +247,10 @@ SolveResult MmasSolver::solve(const Instance& instance, SolveContext& context) {
       {"construction_targets", colony.construction_targets().size()},
       {"threads", workers},
   };
+  if (restricted) {  // only above the switch, so the paper's runs report what they always did
+    result.stats.details["candidate_arcs"] = colony.trail_arcs();
+    result.stats.details["fallback_steps"] = fallback_steps;
+  }
   result.stats.time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

@@ -15,6 +15,7 @@
 #include "solvers/mmas/mmas_solver.h"
 #include "solvers/nn/nn_solver.h"
 #include "solvers/registry.h"
+#include "solvers/working_memory.h"
 #include "validation/validator.h"
 #include "tests/benchmark_data.h"
 
@@ -680,23 +681,161 @@ TEST(MmasSolver, Ch150AtTheCriticalDistance) {
   EXPECT_GT(objective(instance, result.solution).score, nn.score);
 }
 
-// Issue 14: the colony's five n x n tables are estimated before they are allocated; at 11 000 nodes
-// (4.5 GiB) mmas refuses with the limit and what to use instead. The instance itself is O(n).
-TEST(MmasColony, RefusesTablesBeyondTheWorkingMemoryLimit) {
+// ----- above the switch: trails on candidate arcs ------------------------------------------------
+
+// A generated uniform instance (integer coordinates in [0, 1000]^2, so a few coincident targets)
+// with `targets` targets, as `uavcover solve gen:uniform:N:SEED` loads it.
+Instance generated_instance(int targets, int uavs, const std::string& range) {
+  LoadOptions options;
+  options.uavs = uavs;
+  options.range = range;
+  return load_instance("gen:uniform:" + std::to_string(targets) + ":1", options);
+}
+
+// N targets on a line, unit scores; cheap to build at any size (distances on demand).
+Instance line_instance(int targets) {
   InstanceBuilder builder;
-  for (int k = 0; k < 11000; ++k) builder.add_node(k, {static_cast<double>(k), 0}, k == 0 || k == 10999 ? 0 : 1);
-  const Instance big = builder.fleet(1, 100.0).build();
-  try {
-    check_colony_memory(big);
-    FAIL() << "11 000 nodes passed";
-  } catch (const std::invalid_argument& error) {
-    EXPECT_NE(std::string(error.what()).find("mmas keeps 5 tables of 11000 x 11000 doubles"), std::string::npos)
-        << error.what();
-    EXPECT_NE(std::string(error.what()).find("--subsample"), std::string::npos) << error.what();
+  for (int k = 0; k < targets + 2; ++k)
+    builder.add_node(k, {static_cast<double>(k), 0}, k == 0 || k == targets + 1 ? 0 : 1);
+  return builder.fleet(1, 100.0).build();
+}
+
+// docs/mmas.md: the paper's full scan up to 5 000 targets, candidate arcs from 5 001 on.
+TEST(MmasColony, SwitchesToCandidateArcsAboveFiveThousandTargets) {
+  EXPECT_EQ(kMmasFullScanMaxTargets, 5000);
+  EXPECT_FALSE(mmas_candidate_restricted(line_instance(5000)));
+  EXPECT_TRUE(mmas_candidate_restricted(line_instance(5001)));
+  // The paper's instances are far below it.
+  EXPECT_FALSE(mmas_candidate_restricted(random_instance({.targets = 149})));
+  const Instance above = generated_instance(5001, 3, "0.3CD");
+  const MmasColony colony(above, MmasParams{});
+  ASSERT_TRUE(colony.candidate_restricted());
+  // The start depot's row (every target an ant may visit) plus at most 20 arcs per such target.
+  const std::size_t reachable = colony.construction_targets().size();
+  EXPECT_GT(colony.trail_arcs(), reachable);
+  EXPECT_LE(colony.trail_arcs(), reachable * (kMmasCandidateArcs + 1));
+}
+
+// The memory estimate comes before any allocation: the full scan's five tables are 1 GB at the
+// switch, the candidate arcs about 1 KB per node, so mmas refuses only from about 4.8 million
+// nodes on (with the limit and what to use instead).
+TEST(MmasColony, EstimatesItsTablesBeforeAllocating) {
+  EXPECT_NEAR(colony_memory_bytes(line_instance(5000)), 5.0 * 8.0 * 5002.0 * 5002.0, 1.0);
+  const double above = colony_memory_bytes(line_instance(5001));
+  EXPECT_LT(above, 5003.0 * 1200.0);
+  EXPECT_GT(above, 5003.0 * 21.0 * 44.0);
+  EXPECT_NO_THROW(check_colony_memory(line_instance(11000)));  // refused by the dense tables before
+  EXPECT_LT(colony_memory_bytes(line_instance(100000)), 0.15e9);
+  // A colony of 4.9 million nodes would need more than the limit (tested on the estimate alone: the
+  // instance would take a second to build).
+  EXPECT_GT(colony_memory_bytes(line_instance(100000)) / 100002.0 * 4.9e6, kWorkingMemoryLimitBytes);
+}
+
+TEST(MmasColony, CandidateTrailsLiveOnCandidateArcsOnly) {
+  const Instance instance = generated_instance(5001, 3, "0.3CD");
+  for (const auto trails : {MmasTrails::symmetric, MmasTrails::directed}) {
+    MmasParams params;
+    params.trails = trails;
+    params.rho = 0.2;
+    MmasColony colony(instance, params);
+    colony.fill_trails(10.0);
+    AntScratch scratch = colony.make_scratch();
+    AntSolution ant;
+    Rng rng(3);
+    colony.construct(rng, scratch, ant);
+    expect_valid(instance, ant.to_solution());
+    ASSERT_GE(ant.targets.size(), 2U);
+    const NodeIndex first = ant.targets[0];
+    colony.update_trails(ant, 1.0, 2.0, 10.0);
+    // The first leg leaves the start depot, whose row holds every target.
+    EXPECT_DOUBLE_EQ(colony.trail(Instance::start_depot(), first), 8.0 + 1.0);
+    // From a target, only its (at most 20) candidate arcs carry a trail.
+    int with_trail = 0;
+    for (NodeIndex to = instance.first_target(); to <= instance.last_target(); ++to)
+      with_trail += colony.trail(first, to) > 0.0 ? 1 : 0;
+    EXPECT_GT(with_trail, 0);
+    EXPECT_LE(with_trail, kMmasCandidateArcs);
+    EXPECT_DOUBLE_EQ(colony.max_trail(), 9.0);
+    EXPECT_DOUBLE_EQ(colony.min_trail(), 8.0);
+    const MmasColony::TrailSpread spread = colony.trail_spread();
+    EXPECT_DOUBLE_EQ(spread.min, 8.0);
+    EXPECT_DOUBLE_EQ(spread.max, 9.0);
   }
-  InstanceBuilder small;
-  for (int k = 0; k < 10000; ++k) small.add_node(k, {static_cast<double>(k), 0}, k == 0 || k == 9999 ? 0 : 1);
-  EXPECT_NO_THROW(check_colony_memory(small.fleet(1, 100.0).build()));
+}
+
+TEST(MmasSolver, CandidateArcsGiveValidRunsSameForEveryThreadCount) {
+  const Instance instance = generated_instance(5001, 4, "0.3CD");
+  const MmasParams params = small_params(4, 3);
+  std::vector<TraceRow> trace_one;
+  const SolveResult one = run(instance, params, 5, 1, &trace_one);
+  expect_valid(instance, one.solution);
+  expect_not_worse_than_nn(instance, one.solution);
+  EXPECT_EQ(one.stats.iterations, 3);
+  ASSERT_TRUE(one.stats.details.contains("candidate_arcs"));
+  EXPECT_GT(one.stats.details["fallback_steps"].get<long long>(), 0);  // the fallback was taken
+  ASSERT_EQ(trace_one.size(), 3U);
+  for (const int threads : {2, 3}) {
+    std::vector<TraceRow> trace;
+    const SolveResult many = run(instance, params, 5, threads, &trace);
+    EXPECT_EQ(routes_of(many.solution), routes_of(one.solution)) << threads << " threads";
+    EXPECT_EQ(many.stats.details["fallback_steps"], one.stats.details["fallback_steps"]);
+    ASSERT_EQ(trace.size(), trace_one.size());
+    for (std::size_t k = 0; k < trace.size(); ++k) {
+      EXPECT_EQ(trace[k].iteration_best_score, trace_one[k].iteration_best_score);
+      EXPECT_EQ(trace[k].iteration_best_distance, trace_one[k].iteration_best_distance);
+    }
+  }
+  // Another seed builds other ants.
+  std::vector<TraceRow> trace_other;
+  (void)run(instance, params, 6, 1, &trace_other);
+  ASSERT_EQ(trace_other.size(), trace_one.size());
+  bool differs = false;
+  for (std::size_t k = 0; k < trace_other.size(); ++k)
+    differs |= trace_other[k].iteration_best_distance != trace_one[k].iteration_best_distance;
+  EXPECT_TRUE(differs);
+  // Below the switch the details are the paper's run's, as before.
+  const SolveResult below = run(random_instance({.targets = 60, .uavs = 3, .range_factor = 0.8}), params);
+  EXPECT_FALSE(below.stats.details.contains("candidate_arcs"));
+}
+
+TEST(MmasSolver, CandidateArcsUnderEveryReadingAndOnOpenToursWithScores) {
+  // Open tours with scores from 1 to 9: a random instance just above the switch.
+  const Instance open = random_instance(
+      {.targets = 5001, .uavs = 3, .range_factor = 0.25, .seed = 21, .unit_scores = false, .closed = false});
+  ASSERT_TRUE(mmas_candidate_restricted(open));
+  MmasParams directed = small_params(3, 2);
+  directed.trails = MmasTrails::directed;
+  MmasParams every_ant = small_params(3, 2);
+  every_ant.pheromone_update = MmasPheromoneUpdate::every_ant;
+  every_ant.deposit = MmasDeposit::own_route;
+  MmasParams all_ants = small_params(3, 2);
+  all_ants.deposit = MmasDeposit::all_ants;
+  all_ants.tau_max_rule = MmasTauMaxRule::best;
+  for (const MmasParams& params : {directed, every_ant, all_ants}) {
+    const SolveResult result = run(open, params, 2, 2);
+    expect_valid(open, result.solution);
+    expect_not_worse_than_nn(open, result.solution);
+    EXPECT_EQ(result.stats.iterations, 2);
+  }
+}
+
+// GEO coordinates have no spatial index: each node's nearest targets come from one pass over the
+// targets. The routes are still valid.
+TEST(MmasSolver, CandidateArcsWithoutASpatialIndex) {
+  Rng rng(4);
+  InstanceBuilder builder;
+  builder.add_node(0, {40.0, 20.0}, 0);
+  for (int k = 1; k <= 5001; ++k) builder.add_node(k, {30.0 + 20.0 * rng.uniform(), 10.0 + 20.0 * rng.uniform()}, 1);
+  builder.add_node(0, {40.0, 20.0}, 0);
+  builder.distance_rule({CoordinateMetric::geo, DistanceRounding::nint, true});
+  const Instance provisional = builder.fleet(1, 1.0).build();
+  // A short range, so that only a few hundred targets can be reached: the pass stays cheap.
+  const Instance instance = provisional.with_fleet(3, 0.15 * provisional.critical_distance());
+  ASSERT_TRUE(mmas_candidate_restricted(instance));
+  const SolveResult result = run(instance, small_params(3, 2), 1, 1);
+  expect_valid(instance, result.solution);
+  expect_not_worse_than_nn(instance, result.solution);
+  EXPECT_GT(objective(instance, result.solution).score, 0);
 }
 
 }  // namespace
