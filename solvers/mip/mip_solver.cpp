@@ -16,6 +16,7 @@
 #include <OsiClpSolverInterface.hpp>
 
 #include "solvers/mip/arc_phase.h"
+#include "solvers/mip/mip_memory.h"
 #include "solvers/mip/route_bound.h"
 #include "solvers/mip/route_enumeration.h"
 #include "solvers/mip/top_cuts.h"
@@ -496,6 +497,7 @@ class MipSolver final : public Solver {
 };
 
 SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
+  mip::check_mip_memory(instance);  // before anything is built
   SolveResult result;
   nlohmann::json& details = result.stats.details;
   StepTimes steps(context.deadline);

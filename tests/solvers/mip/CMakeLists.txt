@@ -9,3 +9,8 @@ uavcover_add_test(test_mip_ch150
   SOURCES test_mip_ch150.cpp
   DEPENDS uavcover_solvers uavcover_instances uavcover_validation
   LABELS slow)
+# The entry check: the MIP's memory estimated before anything is built (issue 14).
+uavcover_add_test(test_mip_memory
+  SOURCES test_mip_memory.cpp
+  DEPENDS uavcover_solvers uavcover_instances
+  LABELS solvers)
