@@ -2,7 +2,7 @@
 uavcover_library(uavcover_cli
   SOURCES app.cpp options.cpp number_option.cpp progress.cpp interrupt.cpp
           solve_command.cpp info_command.cpp validate_command.cpp experiment_commands.cpp
-          generate_command.cpp data_command.cpp
+          generate_command.cpp data_command.cpp report_command.cpp
   DEPENDS uavcover_experiments CLI11::CLI11)
 
 add_executable(uavcover main.cpp)

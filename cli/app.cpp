@@ -23,6 +23,7 @@ int run(int argc, char** argv) {
       add_merge_compare_command(app),
       add_benchmark_command(app),
       add_merge_command(app),
+      add_report_command(app),
       add_generate_command(app),
       add_data_command(app),
   };

@@ -16,6 +16,7 @@ CommandRunner add_compare_command(CLI::App& app);
 CommandRunner add_merge_compare_command(CLI::App& app);
 CommandRunner add_benchmark_command(CLI::App& app);
 CommandRunner add_merge_command(CLI::App& app);
+CommandRunner add_report_command(CLI::App& app);
 CommandRunner add_generate_command(CLI::App& app);
 CommandRunner add_data_command(CLI::App& app);
 

@@ -19,6 +19,7 @@
 #include "experiments/reproduce.h"
 #include "experiments/run.h"
 #include "experiments/shard_manifest.h"
+#include "experiments/time_to_target.h"
 #include "reports/atomic_file.h"
 #include "reports/output_paths.h"
 
@@ -229,22 +230,38 @@ struct BenchmarkArgs {
   bool quiet = false;
 };
 
-const std::vector<std::string> kBenchmarkFiles = {"shard.json", "runs.csv", "gaps.svg", "report.md"};
+const std::vector<std::string> kBenchmarkFiles = {"shard.json", "runs.csv", "gaps.svg", "ttt.csv", "ttt.svg",
+                                                  "report.md"};
 
 // `manifest`: the benchmark's own shard.json, written with the report; a merge writes none.
 int report_benchmark(const std::vector<BenchmarkRun>& runs, const std::string& out_dir,
                      const ShardManifest* manifest = nullptr) {
   const std::string solver = runs.empty() ? std::string("none") : runs.front().solver;
   const BenchmarkReport report = summarise_benchmark(runs);
-  const std::string markdown = benchmark_markdown(report, solver);
+  std::string markdown = benchmark_markdown(report, solver);
+  // The time-to-target chart needs a BKS to reach (and CPU times, which shards from before them lack).
+  std::optional<TimeToTargetCurve> curve;
+  try {
+    curve = time_to_target_curve(runs, solver, (fs::path(out_dir) / "runs.csv").string());
+  } catch (const std::invalid_argument& error) {
+    markdown += "\nNo time-to-target chart (ttt.svg): " + std::string(error.what()) + ".\n";
+  }
   fs::create_directories(out_dir);
   OutputBatch outputs;  // renamed into place in this order: the report last
   if (manifest != nullptr) outputs.add((fs::path(out_dir) / "shard.json").string(), shard_manifest_json(*manifest));
   outputs.add((fs::path(out_dir) / "runs.csv").string(), benchmark_csv(runs));
   outputs.add((fs::path(out_dir) / "gaps.svg").string(), benchmark_gap_chart(report, solver));
+  if (curve) {
+    outputs.add((fs::path(out_dir) / "ttt.csv").string(), time_to_target_csv({*curve}));
+    outputs.add((fs::path(out_dir) / "ttt.svg").string(),
+                time_to_target_chart({*curve}, "Chao benchmark: time to the best-known score (" + solver + ")"));
+  } else {
+    for (const char* name : {"ttt.csv", "ttt.svg"}) fs::remove(fs::path(out_dir) / name);  // an earlier run's
+  }
   outputs.add((fs::path(out_dir) / "report.md").string(), markdown);
   outputs.write_all();
-  std::cout << markdown << "Wrote " << out_dir << "/runs.csv, gaps.svg and report.md\n";
+  std::cout << markdown << "Wrote " << out_dir << "/runs.csv, gaps.svg, " << (curve ? "ttt.csv, ttt.svg, " : "")
+            << "and report.md\n";
   if (!report.violations.empty()) {
     std::cerr << "uavcover: " << report.violations.size()
               << " result(s) above a proven optimum or the trivial bound, first: " << report.violations.front() << '\n';
@@ -291,7 +308,7 @@ int run_benchmark(BenchmarkArgs& args) {
   outputs.add((fs::path(args.out) / "shard.json").string(), shard_manifest_json(manifest));
   outputs.write_all();
   // A report an earlier run left in the folder would now describe other results.
-  for (const char* name : {"report.md", "gaps.svg"}) fs::remove(fs::path(args.out) / name);
+  for (const char* name : {"report.md", "gaps.svg", "ttt.csv", "ttt.svg"}) fs::remove(fs::path(args.out) / name);
   const bool all_bad_input =
       std::all_of(failures.begin(), failures.end(), [](const BenchmarkFailure& f) { return f.bad_input; });
   std::cerr << "uavcover: error: " << failures.size() << " of " << failures.size() + runs.size()

@@ -2,7 +2,7 @@
 # heuristic-vs-optimal comparisons and the Chao benchmark.
 uavcover_library(uavcover_experiments
   SOURCES run.cpp output_batch.cpp job_pool.h paper_tables.cpp chao_catalogue.cpp chao_benchmark.cpp shard.cpp shard_manifest.cpp
-    reproduce.cpp readings.cpp readings_shard.cpp compare.cpp
+    reproduce.cpp readings.cpp readings_shard.cpp compare.cpp time_to_target.cpp
   DEPENDS uavcover_reports uavcover_solvers uavcover_validation uavcover_instances)
 
 # The paper's published figures (data/karakaya2014_figures.csv) are compiled in; editing the CSV

@@ -6,6 +6,7 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <time.h>
 
 #include "experiments/job_pool.h"
 #include "experiments/run.h"
@@ -30,6 +31,16 @@ std::vector<ChaoEntry> select_instances(const ChaoCatalogue& catalogue, const st
   return selected;
 }
 
+namespace {
+
+double thread_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
+
+}  // namespace
+
 std::vector<BenchmarkRun> run_chao_benchmark(const BenchmarkOptions& options, const BenchmarkProgress& progress,
                                              std::vector<BenchmarkFailure>* failures) {
   if (options.runs < 1) throw std::invalid_argument("--runs must be at least 1");
@@ -51,7 +62,17 @@ std::vector<BenchmarkRun> run_chao_benchmark(const BenchmarkOptions& options, co
     spec.time_limit_s = options.time_limit_s;
     spec.threads = 1;
     spec.stop_flag = options.stop_flag;
+    // The time to the BKS, from the solver's progress reports (each carries its best score so far);
+    // the solver runs on this thread, so this thread's CPU clock is the run's.
+    const double cpu_start = thread_cpu_seconds();
+    std::optional<double> reached_bks;
+    if (entry.bks) {
+      spec.progress = [&reached_bks, cpu_start, bks = *entry.bks](const Progress& report) {
+        if (!reached_bks && report.best_score >= bks) reached_bks = thread_cpu_seconds() - cpu_start;
+      };
+    }
     const ValidatedRun validated = run_validated(instance, options.solver_options, spec);
+    const double cpu_s = thread_cpu_seconds() - cpu_start;
 
     BenchmarkRun& row = runs[job];
     row.order = order.at(entry.name);
@@ -71,6 +92,8 @@ std::vector<BenchmarkRun> run_chao_benchmark(const BenchmarkOptions& options, co
     row.bound = validated.result.stats.bound;
     row.optimal = validated.result.stats.optimal;
     row.cut_short = validated.stop_requested;
+    row.cpu_s = cpu_s;
+    if (entry.bks && row.score >= *entry.bks) row.bks_cpu_s = reached_bks.value_or(cpu_s);
   };
   run_jobs(
       total, options.threads,
@@ -107,7 +130,15 @@ namespace {
 const std::vector<std::string> kColumns = {
     "order", "instance", "set", "solver", "run", "seed", "score", "bks", "bks_proven", "reachable_score",
     "covered", "distance", "time_s", "interrupted", "bound", "optimal", "gap_percent",
-    "cut_short"};
+    "cut_short", "cpu_s", "bks_cpu_s"};
+// Columns that files written before them lack.
+const std::set<std::string> kLaterColumns = {"cut_short", "cpu_s", "bks_cpu_s"};
+
+// A number column that may be empty (not reached) or missing from an older file.
+std::optional<double> optional_number(const CsvTable& table, std::size_t row, const std::string& column, bool present) {
+  if (!present || table.at(row, column).empty()) return std::nullopt;
+  return table.number_at(row, column);
+}
 
 bool flag_field(const CsvTable& table, std::size_t row, std::string_view column) {
   const std::string& text = table.at(row, column);
@@ -133,16 +164,21 @@ std::string benchmark_csv(const std::vector<BenchmarkRun>& runs) {
                 std::to_string(r.reachable_score), std::to_string(r.covered), format_shortest(r.distance),
                 format_fixed(r.time_s, 4), r.interrupted ? "yes" : "no", r.bound ? format_shortest(*r.bound) : "",
                 r.optimal ? "yes" : "no", r.bks ? format_fixed(gap_percent(r.score, *r.bks), 6) : kNoBks,
-                r.cut_short ? "yes" : "no"});
+                r.cut_short ? "yes" : "no", r.cpu_s ? format_fixed(*r.cpu_s, 6) : "",
+                r.bks_cpu_s ? format_fixed(*r.bks_cpu_s, 6) : ""});
   }
   return out.str();
 }
 
 std::vector<BenchmarkRun> read_benchmark_csv(const std::filesystem::path& path) {
   const CsvTable table = read_csv_file(path);
-  const bool has_cut_short = std::find(table.header.begin(), table.header.end(), "cut_short") != table.header.end();
+  const auto has = [&table](const char* column) {
+    return std::find(table.header.begin(), table.header.end(), column) != table.header.end();
+  };
+  const bool has_cut_short = has("cut_short");
+  const bool has_cpu = has("cpu_s") && has("bks_cpu_s");
   for (const std::string& column : kColumns) {
-    if (column != "cut_short") table.column(column);  // names a missing column
+    if (kLaterColumns.count(column) == 0) table.column(column);  // names a missing column
   }
   std::vector<BenchmarkRun> runs;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -164,6 +200,8 @@ std::vector<BenchmarkRun> read_benchmark_csv(const std::filesystem::path& path) 
     if (!table.at(r, "bound").empty()) run.bound = table.number_at(r, "bound");
     run.optimal = flag_field(table, r, "optimal");
     run.cut_short = has_cut_short && flag_field(table, r, "cut_short");
+    run.cpu_s = optional_number(table, r, "cpu_s", has_cpu);
+    run.bks_cpu_s = optional_number(table, r, "bks_cpu_s", has_cpu);
     runs.push_back(std::move(run));
   }
   return runs;

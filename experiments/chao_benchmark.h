@@ -46,6 +46,13 @@ struct BenchmarkRun {
   std::optional<double> bound;
   bool optimal = false;
   bool cut_short = false;    // the stop flag (SIGINT) came before the run ended: not a result
+  // CPU seconds of the run's thread (the solver runs on one), and the CPU seconds at which its best
+  // score first reached the BKS: at the first progress report at or above it, or the whole run when
+  // the solver reports no progress (nn) or reached it after its last report. None when the final,
+  // validated score is below the BKS or there is no BKS. Both none in runs.csv files written before
+  // these columns existed.
+  std::optional<double> cpu_s;
+  std::optional<double> bks_cpu_s;
 };
 
 // Instances of the selected sets that belong to the shard: the k-th selected instance (0-based)
@@ -71,7 +78,8 @@ std::vector<BenchmarkRun> run_chao_benchmark(const BenchmarkOptions& options,
                                              std::vector<BenchmarkFailure>* failures = nullptr);
 
 std::string benchmark_csv(const std::vector<BenchmarkRun>& runs);
-// Reads runs.csv; the cut_short column may be missing (files written before it existed).
+// Reads runs.csv; the cut_short, cpu_s and bks_cpu_s columns may be missing (files written before
+// they existed).
 std::vector<BenchmarkRun> read_benchmark_csv(const std::filesystem::path& path);
 // Concatenates shard runs, sorted by catalogue order and run; std::invalid_argument when one
 // (instance, run) appears twice or the solvers differ.

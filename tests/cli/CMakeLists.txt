@@ -11,3 +11,6 @@ add_dependencies(test_cli_solvers uavcover)
 uavcover_add_test(test_cli_parameters SOURCES test_cli_parameters.cpp cli_runner.h DEPENDS uavcover_solvers
   TIMEOUT 300)
 add_dependencies(test_cli_parameters uavcover)
+# report ttt and the benchmark's time-to-target files.
+uavcover_add_test(test_cli_report SOURCES test_cli_report.cpp cli_runner.h DEPENDS uavcover_instances TIMEOUT 300)
+add_dependencies(test_cli_report uavcover)

@@ -406,7 +406,10 @@ TEST(CliBenchmark, ShardsMergeIntoTheWholeReport) {
       std::vector<std::string> fields;
       std::istringstream cells(line);
       for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+      fields.resize(20);   // getline drops an empty last field
       fields.at(12) = "";  // time_s
+      fields.at(18) = "";  // cpu_s
+      fields.at(19) = "";  // bks_cpu_s
       for (const auto& field : fields) result += field + ",";
       result += "\n";
     }
@@ -414,6 +417,7 @@ TEST(CliBenchmark, ShardsMergeIntoTheWholeReport) {
   };
   EXPECT_EQ(strip_times(read_text(dir / "merged/runs.csv")), strip_times(read_text(dir / "whole/runs.csv")));
   EXPECT_TRUE(fs::exists(dir.path() / "merged" / "gaps.svg"));
+  EXPECT_TRUE(fs::exists(dir.path() / "merged" / "ttt.svg"));
 }
 
 TEST(CliGenerate, SameSeedSameBytesOtherSeedOtherFile) {
