@@ -104,7 +104,7 @@ std::string time_to_target_chart(const std::vector<TimeToTargetCurve>& curves, c
                                     [t](double s) { return std::max(s, kShortestDrawnSeconds) <= t; });
       return curve.runs == 0 ? 0.0 : static_cast<double>(by) / static_cast<double>(curve.runs);
     };
-    series.y.push_back(100.0 * share_by(start));
+    series.y.push_back(100.0 * share_before(start));  // 0: no step lies below the axis' start
     for (const double t : steps) {
       series.y.push_back(100.0 * share_before(t));
       series.y.push_back(100.0 * share_by(t));

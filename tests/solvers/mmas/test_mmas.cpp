@@ -616,18 +616,28 @@ TEST(MmasColony, AntsBuildFeasibleSolutionsWithTheirClaimedFigures) {
   }
 }
 
+MmasParams trail_test_params(MmasTrails trails) {
+  MmasParams params;
+  params.trails = trails;
+  params.rho = 0.2;
+  return params;
+}
+
+// Sets every trail to 10 and builds one ant (seed 3).
+AntSolution ant_on_trails_of_ten(MmasColony& colony) {
+  colony.fill_trails(10.0);
+  AntScratch scratch = colony.make_scratch();
+  AntSolution ant;
+  Rng rng(3);
+  colony.construct(rng, scratch, ant);
+  return ant;
+}
+
 TEST(MmasColony, TrailsStayWithinTheirLimits) {
   const Instance instance = random_instance({.targets = 20, .seed = 15});
   for (const auto trails : {MmasTrails::symmetric, MmasTrails::directed}) {
-    MmasParams params;
-    params.trails = trails;
-    params.rho = 0.2;
-    MmasColony colony(instance, params);
-    colony.fill_trails(10.0);
-    AntScratch scratch = colony.make_scratch();
-    AntSolution ant;
-    Rng rng(3);
-    colony.construct(rng, scratch, ant);
+    MmasColony colony(instance, trail_test_params(trails));
+    const AntSolution ant = ant_on_trails_of_ten(colony);
     ASSERT_GE(ant.targets.size(), 2U);
     const NodeIndex first = ant.targets[0];
     const NodeIndex second = ant.targets[1];
@@ -734,15 +744,8 @@ TEST(MmasColony, EstimatesItsTablesBeforeAllocating) {
 TEST(MmasColony, CandidateTrailsLiveOnCandidateArcsOnly) {
   const Instance instance = generated_instance(5001, 3, "0.3CD");
   for (const auto trails : {MmasTrails::symmetric, MmasTrails::directed}) {
-    MmasParams params;
-    params.trails = trails;
-    params.rho = 0.2;
-    MmasColony colony(instance, params);
-    colony.fill_trails(10.0);
-    AntScratch scratch = colony.make_scratch();
-    AntSolution ant;
-    Rng rng(3);
-    colony.construct(rng, scratch, ant);
+    MmasColony colony(instance, trail_test_params(trails));
+    const AntSolution ant = ant_on_trails_of_ten(colony);
     expect_valid(instance, ant.to_solution());
     ASSERT_GE(ant.targets.size(), 2U);
     const NodeIndex first = ant.targets[0];
