@@ -103,15 +103,19 @@ TEST(InterruptedBenchmark, CutShortRunsAreMarkedInTheReportChartAndCsv) {
 
 TEST(InterruptedBenchmark, ARunsCsvWrittenBeforeTheColumnStillReads) {
   const std::string csv = benchmark_csv({benchmark_run("p1.2.a", 0, 1, false)});
+  // The file as written before cut_short and the later cpu_s and bks_cpu_s columns: all three gone.
   const std::size_t header_end = csv.find('\n');
-  const std::string old_header = csv.substr(0, header_end - std::string(",cut_short").size());
-  const std::string old_row = csv.substr(header_end + 1, csv.size() - header_end - 1 - std::string(",no\n").size());
+  const std::string old_header = csv.substr(0, csv.find(",cut_short"));
+  std::string old_row = csv.substr(header_end + 1);
+  for (int column = 0; column < 3; ++column) old_row = old_row.substr(0, old_row.rfind(','));
   const fs::path path = fs::temp_directory_path() / ("uavcover-old-runs-" + std::to_string(::getpid()) + ".csv");
   std::ofstream(path) << old_header << "\n" << old_row << "\n";
   const std::vector<BenchmarkRun> back = read_benchmark_csv(path);
   fs::remove(path);
   ASSERT_EQ(back.size(), 1U);
   EXPECT_FALSE(back[0].cut_short);
+  EXPECT_FALSE(back[0].cpu_s.has_value());
+  EXPECT_EQ(back[0].instance, "p1.2.a");
 }
 
 TEST(InterruptedReproduce, EveryRunAfterTheStopRequestIsMarkedInEveryTable) {
