@@ -1,6 +1,7 @@
 target_sources(uavcover_solvers PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/mmas_ls_params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/neighbours.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/unrouted_screen.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/drop_and_fill.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/ejection_insert.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/operators/exchange.cpp

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "solvers/flat_index.h"
+#include "solvers/mmas_ls/large_instance.h"
 
 namespace uavcover::mmas_ls {
 
@@ -25,6 +26,7 @@ const char* name(Neighbourhood neighbourhood) {
 
 LocalSearch::LocalSearch(const Instance& instance, int neighbours, const Deadline* deadline)
     : neighbours_(nearest_targets(instance, neighbours)),
+      screen_unrouted_(is_large_instance(instance)),
       deadline_(deadline),
       route_shortening_(symmetric_distances(instance), deadline),
       insert_and_shorten_(symmetric_distances(instance), deadline) {}

@@ -20,6 +20,7 @@
 #include "solvers/mmas_ls/operators/replace.h"
 #include "solvers/mmas_ls/operators/two_opt_star.h"
 #include "solvers/mmas_ls/route_shortening.h"
+#include "solvers/mmas_ls/unrouted_screen.h"
 #include "solvers/routes/plan.h"
 
 namespace uavcover::mmas_ls {
@@ -58,6 +59,9 @@ class LocalSearch {
   bool shorten(Plan& plan) const;
   // One neighbourhood alone, swept until it finds no improving move; true when it changed the plan.
   bool improve(Plan& plan, Neighbourhood neighbourhood) const;
+  // The unrouted targets the score sweeps try on each route of `plan`: all of them below the
+  // large-instance size, those near the route above it (unrouted_screen.h).
+  UnroutedScreen screen(const Plan& plan) const;
 
  private:
   bool out_of_time() const { return deadline_ != nullptr && deadline_->expired(); }
@@ -73,6 +77,7 @@ class LocalSearch {
   bool insert_and_shorten_sweep(Plan& plan) const;
 
   NeighbourLists neighbours_;
+  bool screen_unrouted_;  // large instance (large_instance.h): screen the unrouted targets
   const Deadline* deadline_;
   RouteShortening route_shortening_;
   Relocate relocate_;

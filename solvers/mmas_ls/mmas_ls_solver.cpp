@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "solvers/mmas_ls/colony.h"
+#include "solvers/mmas_ls/large_instance.h"
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/route_pool.h"
 #include "solvers/mmas_ls/ruin_recreate.h"
@@ -68,6 +69,11 @@ class MmasLsSolver final : public Solver {
                          working_solution_bytes(instance, 20.0 + 24.0 * instance.uavs(), 80),
                          "--ants " + std::to_string(params_.ants) + " --perturbations " +
                              std::to_string(params_.perturbations));
+    mmas_ls::check_colony_memory(instance, params_);
+    // Large instances: candidate lists everywhere (large_instance.h) and no route pool, whose
+    // max-coverage MIP would have a row per target of its routes (docs/mmas-ls.md).
+    const bool large = mmas_ls::is_large_instance(instance);
+    const int pool_interval = large ? 0 : params_.pool_interval;
     SolveResult result;
     const auto reachable = instance.reachable_targets();
     // The bound counts every target some route could visit: on a matrix that breaks the triangle
@@ -125,7 +131,8 @@ class MmasLsSolver final : public Solver {
         } else {
           plan = chains[static_cast<std::size_t>(k - params_.ants)];
           mmas_ls::ruin(plan, params_.ruin_fraction, rng);
-          mmas_ls::recreate_randomly(plan, rng);
+          mmas_ls::UnroutedScreen screen = local_search.screen(plan);
+          mmas_ls::recreate_randomly(plan, rng, screen);
         }
         local_search.run(plan);
       });
@@ -161,7 +168,7 @@ class MmasLsSolver final : public Solver {
         if (is_better(found[k].objective(), found[iteration_best].objective())) iteration_best = k;
       }
       const Plan& winner = found[iteration_best];
-      if (params_.pool_interval > 0) {
+      if (pool_interval > 0) {
         for (const Plan& plan : found) pool.add(plan);
       }
       ++since_improvement;
@@ -178,7 +185,7 @@ class MmasLsSolver final : public Solver {
         since_restart_improvement = 0;
       }
       // Recombine the pool's routes when the search has stalled for a while and met new routes.
-      if (params_.pool_interval > 0 && since_improvement > 0 && since_improvement % params_.pool_interval == 0 &&
+      if (pool_interval > 0 && since_improvement > 0 && since_improvement % pool_interval == 0 &&
           pool.added_since_recombination() > 0) {
         ++recombinations;
         const double recombination_start = context.deadline.elapsed_s();
@@ -240,6 +247,7 @@ class MmasLsSolver final : public Solver {
                             {"recombination_time_s", recombination_time},
                             {"reachable_targets", reachable.size()},
                             {"score_bound", bound}};
+    if (large) result.stats.details["large_instance"] = true;
     return result;
   }
 

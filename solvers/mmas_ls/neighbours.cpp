@@ -2,9 +2,13 @@
 
 #include <algorithm>
 
+#include "solvers/mmas_ls/large_instance.h"
+
 namespace uavcover::mmas_ls {
 
-NeighbourLists nearest_targets(const Instance& instance, int count) {
+namespace {
+// Every node's `count` nearest targets by a sort of all targets: O(n² log n), exact on any matrix.
+NeighbourLists exact_nearest_targets(const Instance& instance, int count) {
   NeighbourLists lists(static_cast<std::size_t>(instance.num_nodes()));
   std::vector<NodeIndex> targets;
   for (NodeIndex t = instance.first_target(); t <= instance.last_target(); ++t) targets.push_back(t);
@@ -25,8 +29,24 @@ NeighbourLists nearest_targets(const Instance& instance, int count) {
   }
   return lists;
 }
+}  // namespace
+
+NeighbourLists nearest_targets(const Instance& instance, int count) {
+  if (!is_large_instance(instance)) return exact_nearest_targets(instance, count);
+  // The k-d tree's certain prefixes: the exact lists' first entries, sometimes fewer of them.
+  const uavcover::NeighbourLists tree_lists(instance, count);
+  NeighbourLists lists(static_cast<std::size_t>(instance.num_nodes()));
+  for (NodeIndex node = 0; node < instance.num_nodes(); ++node) {
+    const auto list = tree_lists.of(node);
+    lists[static_cast<std::size_t>(node)].assign(list.begin(), list.end());
+  }
+  return lists;
+}
 
 bool symmetric_distances(const Instance& instance) {
+  // The plane rules are symmetric by construction (hypot and the squares ignore the sign of dx, dy,
+  // and the roundings and the depot rule do not look at the order); large instances have no matrix.
+  if (!instance.explicit_distances() && instance.distance_rule().metric != CoordinateMetric::geo) return true;
   const DistanceMatrix matrix = instance.dense_distances();
   return matrix == matrix.transpose();
 }

@@ -65,7 +65,12 @@ void ruin(Plan& plan, double max_fraction, Rng& rng) {
 }
 
 void recreate_randomly(Plan& plan, Rng& rng) {
-  std::vector<NodeIndex> order = plan.unrouted();
+  UnroutedScreen every_target(plan, nullptr);
+  recreate_randomly(plan, rng, every_target);
+}
+
+void recreate_randomly(Plan& plan, Rng& rng, UnroutedScreen& screen) {
+  std::vector<NodeIndex> order = screen.on_some_route();
   std::sort(order.begin(), order.end());
   std::erase_if(order, [&](NodeIndex u) { return plan.instance().score(u) <= 0; });
   // The cheapest feasible gap over all routes (the first of equally cheap ones); 0 when none fits.
@@ -74,6 +79,7 @@ void recreate_randomly(Plan& plan, Rng& rng) {
     best_gap = -1;
     Distance best_cost = 0.0;
     for (int r = 0; r < plan.num_routes(); ++r) {
+      if (!screen.tries(r, u)) continue;
       const routes::Insertion insertion = plan.cheapest_insertion(r, u);
       if ((best_route < 0 || insertion.cost < best_cost) && plan.fits(plan.length(r) + insertion.cost)) {
         best_route = r;

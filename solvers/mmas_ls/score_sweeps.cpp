@@ -8,6 +8,7 @@
 
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/operators/insertion_priority.h"
+#include "solvers/mmas_ls/unrouted_screen.h"
 
 namespace uavcover::mmas_ls {
 
@@ -16,10 +17,10 @@ namespace {
 // 2-opt / Or-opt rarely win back more.
 constexpr double kNearMissOverflow = 0.05;
 
-// Unrouted targets, highest score first (ties by index).
-std::vector<NodeIndex> unrouted_by_score(const Plan& plan) {
+// The unrouted targets some route tries, highest score first (ties by index).
+std::vector<NodeIndex> unrouted_by_score(const Plan& plan, UnroutedScreen& screen) {
   const Instance& instance = plan.instance();
-  std::vector<NodeIndex> order = plan.unrouted();
+  std::vector<NodeIndex> order = screen.on_some_route();
   std::sort(order.begin(), order.end(), [&](NodeIndex a, NodeIndex b) {
     return instance.score(a) != instance.score(b) ? instance.score(a) > instance.score(b) : a < b;
   });
@@ -27,11 +28,16 @@ std::vector<NodeIndex> unrouted_by_score(const Plan& plan) {
 }
 }  // namespace
 
+UnroutedScreen LocalSearch::screen(const Plan& plan) const {
+  return UnroutedScreen(plan, screen_unrouted_ ? &neighbours_ : nullptr);
+}
+
 // Greedy insertion: keep inserting the unrouted target with the best score per extra length at its
 // cheapest feasible gap (ties: the lower target, then the lower route).
 bool LocalSearch::insert_sweep(Plan& plan) const {
   const int routes = plan.num_routes();
   const Instance& instance = plan.instance();
+  UnroutedScreen screen = this->screen(plan);
   bool changed = false;
   while (true) {
     if (out_of_time()) return changed;
@@ -39,9 +45,11 @@ bool LocalSearch::insert_sweep(Plan& plan) const {
     int best_route = -1;
     int best_gap = -1;
     double best_priority = -1.0;
-    for (NodeIndex u : plan.unrouted()) {
-      if (instance.score(u) <= 0) continue;
-      for (int r = 0; r < routes; ++r) {
+    // Route-major; the choice does not depend on the order (ties: the lower target, then the lower
+    // route, which is met first for a given target).
+    for (int r = 0; r < routes; ++r) {
+      for (NodeIndex u : screen.for_route(r)) {
+        if (instance.score(u) <= 0 || plan.is_routed(u)) continue;
         const routes::Insertion insertion = plan.cheapest_insertion(r, u);
         if (!plan.fits(plan.length(r) + insertion.cost)) continue;
         const double priority = insertion_priority(instance.score(u), insertion.cost);
@@ -64,16 +72,19 @@ bool LocalSearch::insert_sweep(Plan& plan) const {
 // or the same score for less distance (which frees range for Insert).
 bool LocalSearch::replace_sweep(Plan& plan) const {
   const Instance& instance = plan.instance();
+  UnroutedScreen screen = this->screen(plan);
   bool changed = false;
   while (true) {
     std::optional<Replace::Move> best_move;
     Delta best_delta;
     for (int r = 0; r < plan.num_routes(); ++r) {
+      const std::vector<NodeIndex>& near = screen.for_route(r);
       for (int i = 0; i < plan.route_size(r); ++i) {
         if (out_of_time()) return changed;
         const NodeIndex v = plan.route(r)[static_cast<std::size_t>(i)];
         const Distance freed = plan.length(r) - plan.removal_gain(r, i);
-        for (NodeIndex u : plan.unrouted()) {
+        for (NodeIndex u : near) {
+          if (plan.is_routed(u)) continue;
           const Score gain = instance.score(u) - instance.score(v);
           if (gain < 0 || (best_move && gain < best_delta.score)) continue;
           const Distance bound = routes::insertion_bound_without(plan, r, i, u);
@@ -103,15 +114,17 @@ bool LocalSearch::ejection_insert_sweep(Plan& plan) const {
   const Instance& instance = plan.instance();
   const int routes = plan.num_routes();
   if (routes < 2) return false;
+  UnroutedScreen screen = this->screen(plan);
   bool changed = false;
   while (true) {
     std::optional<EjectionInsert::Move> best_move;
     Delta best_delta;
-    for (NodeIndex u : unrouted_by_score(plan)) {
+    for (NodeIndex u : unrouted_by_score(plan, screen)) {
       if (out_of_time()) return changed;
       if (instance.score(u) <= 0) continue;
       if (best_move && instance.score(u) < best_delta.score) break;
       for (int ra = 0; ra < routes; ++ra) {
+        if (!screen.tries(ra, u)) continue;
         for (int i = 0; i < plan.route_size(ra); ++i) {
           const Distance reduced = plan.length(ra) - plan.removal_gain(ra, i);
           if (!plan.fits(reduced + routes::insertion_bound_without(plan, ra, i, u))) continue;
@@ -140,6 +153,7 @@ bool LocalSearch::ejection_insert_sweep(Plan& plan) const {
 
 // Every (route, target) drop in turn, applied when the refilled route is better.
 bool LocalSearch::drop_and_fill_sweep(Plan& plan) const {
+  UnroutedScreen screen = this->screen(plan);
   bool changed = false;
   bool again = true;
   while (again) {
@@ -148,7 +162,7 @@ bool LocalSearch::drop_and_fill_sweep(Plan& plan) const {
       for (int i = 0; i < plan.route_size(r); ++i) {
         if (out_of_time()) return changed;
         Delta delta;
-        auto targets = drop_and_fill_.refill(plan, {r, i}, delta);
+        auto targets = drop_and_fill_.refill(plan, {r, i}, delta, screen.for_route(r));
         if (improves(delta)) {
           plan.assign(r, std::move(targets));
           changed = again = true;
@@ -163,14 +177,16 @@ bool LocalSearch::drop_and_fill_sweep(Plan& plan) const {
 // kNearMissOverflow of its length; the first that fits after shortening goes in.
 bool LocalSearch::insert_and_shorten_sweep(Plan& plan) const {
   const Instance& instance = plan.instance();
+  UnroutedScreen screen = this->screen(plan);
   bool changed = false;
   bool again = true;
   while (again) {
     again = false;
-    for (NodeIndex u : unrouted_by_score(plan)) {
+    for (NodeIndex u : unrouted_by_score(plan, screen)) {
       if (out_of_time()) return changed;
       if (instance.score(u) <= 0 || plan.is_routed(u)) continue;
       for (int r = 0; r < plan.num_routes(); ++r) {
+        if (!screen.tries(r, u)) continue;
         const routes::Insertion insertion = plan.cheapest_insertion(r, u);
         const Distance overflow = plan.length(r) + insertion.cost - instance.flight_range();
         if (overflow > kNearMissOverflow * plan.length(r)) continue;

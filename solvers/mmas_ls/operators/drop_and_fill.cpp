@@ -7,6 +7,11 @@
 namespace uavcover::mmas_ls {
 
 std::vector<NodeIndex> DropAndFill::refill(const Plan& plan, const Move& move, Delta& delta) const {
+  return refill(plan, move, delta, plan.unrouted());
+}
+
+std::vector<NodeIndex> DropAndFill::refill(const Plan& plan, const Move& move, Delta& delta,
+                                           const std::vector<NodeIndex>& candidates) const {
   const Instance& instance = plan.instance();
   const int route = move.route;
   const int index = move.index;
@@ -15,8 +20,8 @@ std::vector<NodeIndex> DropAndFill::refill(const Plan& plan, const Move& move, D
   const Distance reduced_length = plan.length(route) - plan.removal_gain(route, index);
   // Only targets whose insertion bound fits into the freed range can come in.
   std::vector<NodeIndex> pool;
-  for (NodeIndex u : plan.unrouted()) {
-    if (instance.score(u) <= 0) continue;
+  for (NodeIndex u : candidates) {
+    if (instance.score(u) <= 0 || plan.is_routed(u)) continue;
     if (plan.fits(reduced_length + routes::insertion_bound_without(plan, route, index, u))) pool.push_back(u);
   }
   targets.erase(targets.begin() + index);

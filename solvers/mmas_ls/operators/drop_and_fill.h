@@ -24,6 +24,10 @@ class DropAndFill {
   // overlong: only on matrices that break the triangle inequality). evaluate() and apply() in one,
   // for the driver's sweep.
   std::vector<NodeIndex> refill(const Plan& plan, const Move& move, Delta& delta) const;
+  // The same with only `candidates` as the unrouted targets that may come in (routed ones among
+  // them are skipped): the driver's screen on large instances (unrouted_screen.h).
+  std::vector<NodeIndex> refill(const Plan& plan, const Move& move, Delta& delta,
+                                const std::vector<NodeIndex>& candidates) const;
 };
 static_assert(LocalSearchOperator<DropAndFill>);
 
