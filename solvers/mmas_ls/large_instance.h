@@ -8,6 +8,7 @@
 #include "models/instance.h"
 #include "solvers/neighbour_lists.h"
 #include "solvers/nn/nn_solver.h"
+#include "solvers/reachability.h"
 
 namespace uavcover::mmas_ls {
 
@@ -15,8 +16,29 @@ namespace uavcover::mmas_ls {
 // the lists, and the exact lists and dense tables (24 n² bytes) stay small (96 MB at 2 000 targets).
 inline constexpr int kLargeInstanceTargets = kNnListTargets;
 
+// The most targets one ruin removes on a large instance. A share of the served targets (30 % by
+// default) is 3 000 targets at 100 000, a recreate and local search of seconds per chain step that is
+// rarely accepted; small ruins (as in slack-induced string removals) make many cheap steps. Not tuned.
+inline constexpr int kLargeRuinTargets = 50;
+
 inline bool is_large_instance(const Instance& instance) {
   return instance.num_targets() > kLargeInstanceTargets && uavcover::NeighbourLists::applies(instance);
+}
+
+// The score bound (routable_score). Its shortest paths are a dense Dijkstra, O(n²) (14 % of a
+// one-iteration run on 10 000 targets, minutes on 100 000); on a large instance whose rule keeps the
+// triangle inequality (a plane metric, unrounded or rounded up) a shortest path is never shorter than
+// the direct leg, so the routable targets are the reachable ones and the bound is their score, O(n).
+inline Score score_bound(const Instance& instance) {
+  if (is_large_instance(instance)) {
+    const DistanceRounding rounding = instance.distance_rule().rounding;
+    if (rounding == DistanceRounding::none || rounding == DistanceRounding::ceil) {
+      Score total = 0;
+      for (NodeIndex t : instance.reachable_targets()) total += instance.score(t);
+      return total;
+    }
+  }
+  return routable_score(instance);
 }
 
 }  // namespace uavcover::mmas_ls

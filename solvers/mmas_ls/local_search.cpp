@@ -183,6 +183,7 @@ bool LocalSearch::two_opt_star_sweep(Plan& plan) const {
 
 // Every pair of cuts of routes ra and rb once, applying each improving tail swap as it is met.
 bool LocalSearch::two_opt_star_pair(Plan& plan, int ra, int rb) const {
+  if (screen_unrouted_) return two_opt_star_near(plan, ra, rb);
   bool changed = false;
   for (int ia = 0; ia <= plan.route_size(ra); ++ia) {
     if (out_of_time()) return changed;
@@ -192,6 +193,60 @@ bool LocalSearch::two_opt_star_pair(Plan& plan, int ra, int rb) const {
       if (delta && improves(*delta)) {
         two_opt_star_.apply(plan, move);
         changed = true;
+      }
+    }
+  }
+  return changed;
+}
+
+// Large instances: all (k_a + 1)(k_b + 1) cuts of two routes of a thousand targets are a million
+// evaluations per pair. Only the cuts whose new legs join a node to one of its nearest targets (the
+// start depot to a target near it, a target near the end depot to it) are tried, the first
+// improving one applied, until none improves.
+bool LocalSearch::two_opt_star_near(Plan& plan, int ra, int rb) const {
+  const NodeIndex end = plan.instance().end_depot();
+  const auto try_cut = [&](int cut_a, int cut_b) {
+    const TwoOptStar::Move move{ra, cut_a, rb, cut_b};
+    const auto delta = two_opt_star_.evaluate(plan, move);
+    if (!delta || !improves(*delta)) return false;
+    two_opt_star_.apply(plan, move);
+    return true;
+  };
+  // The cuts that make `from` precede `to`: from on route `own` (or the start depot) and to on the
+  // other route (or the end depot).
+  const auto joins = [&](NodeIndex from, NodeIndex to) {
+    const int from_route = from == Instance::start_depot() ? -1 : plan.route_of(from);
+    const int to_route = to == end ? -1 : plan.route_of(to);
+    const int from_cut = from_route < 0 ? 0 : plan.position_of(from) + 1;
+    if (from_route == ra || (from_route < 0 && to_route == rb)) {
+      if (to_route == rb) return try_cut(from_cut, plan.position_of(to));
+      if (to_route < 0) return try_cut(from_cut, plan.route_size(rb));
+    } else if (from_route == rb || (from_route < 0 && to_route == ra)) {
+      if (to_route == ra) return try_cut(plan.position_of(to), from_cut);
+      if (to_route < 0) return try_cut(plan.route_size(ra), from_cut);
+    }
+    return false;
+  };
+  bool changed = false;
+  bool again = true;
+  while (again) {
+    again = false;
+    if (out_of_time()) return changed;
+    for (NodeIndex v : neighbours_[static_cast<std::size_t>(Instance::start_depot())]) {
+      if (joins(Instance::start_depot(), v)) changed = again = true;
+    }
+    for (NodeIndex v : neighbours_[static_cast<std::size_t>(end)]) {
+      if (plan.is_routed(v) && joins(v, end)) changed = again = true;
+    }
+    for (int r : {ra, rb}) {
+      for (int i = 0; i < plan.route_size(r); ++i) {
+        const NodeIndex u = plan.route(r)[static_cast<std::size_t>(i)];
+        for (NodeIndex v : neighbours_[static_cast<std::size_t>(u)]) {
+          if (plan.is_routed(v) && plan.route_of(v) != r && joins(u, v)) {
+            changed = again = true;
+            break;  // u's position changed: its next cut comes with the next pass
+          }
+        }
       }
     }
   }

@@ -70,6 +70,7 @@ class LocalSearch {
   bool exchange_sweep(Plan& plan) const;
   bool two_opt_star_sweep(Plan& plan) const;
   bool two_opt_star_pair(Plan& plan, int ra, int rb) const;
+  bool two_opt_star_near(Plan& plan, int ra, int rb) const;  // large instances
   bool insert_sweep(Plan& plan) const;
   bool replace_sweep(Plan& plan) const;
   bool ejection_insert_sweep(Plan& plan) const;

@@ -1,6 +1,7 @@
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -74,11 +75,12 @@ class MmasLsSolver final : public Solver {
     // max-coverage MIP would have a row per target of its routes (docs/mmas-ls.md).
     const bool large = mmas_ls::is_large_instance(instance);
     const int pool_interval = large ? 0 : params_.pool_interval;
+    const int ruin_cap = large ? mmas_ls::kLargeRuinTargets : std::numeric_limits<int>::max();
     SolveResult result;
     const auto reachable = instance.reachable_targets();
     // The bound counts every target some route could visit: on a matrix that breaks the triangle
     // inequality that is more than the targets whose own round trip fits.
-    const Score bound = routable_score(instance);
+    const Score bound = mmas_ls::score_bound(instance);
     result.stats.bound = static_cast<double>(bound);
 
     const LocalSearch local_search(instance, params_.neighbours, &context.deadline);
@@ -130,9 +132,9 @@ class MmasLsSolver final : public Solver {
           plan = colony.construct(rng);
         } else {
           plan = chains[static_cast<std::size_t>(k - params_.ants)];
-          mmas_ls::ruin(plan, params_.ruin_fraction, rng);
+          mmas_ls::ruin(plan, params_.ruin_fraction, rng, ruin_cap);
           mmas_ls::UnroutedScreen screen = local_search.screen(plan);
-          mmas_ls::recreate_randomly(plan, rng, screen);
+          mmas_ls::recreate_randomly(plan, rng, screen, &context.deadline);
         }
         local_search.run(plan);
       });

@@ -17,10 +17,11 @@ void drop_overlong_routes(Plan& plan) {
 }
 }  // namespace
 
-void ruin(Plan& plan, double max_fraction, Rng& rng) {
+void ruin(Plan& plan, double max_fraction, Rng& rng, int max_targets) {
   const int served = plan.covered();
   if (served == 0) return;
-  const int most = std::max(1, static_cast<int>(std::lround(max_fraction * served)));
+  const int most =
+      std::min(max_targets, std::max(1, static_cast<int>(std::lround(max_fraction * served))));
   const int count = 1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(most)));
   std::vector<NodeIndex> routed;
   routed.reserve(static_cast<std::size_t>(served));
@@ -29,7 +30,9 @@ void ruin(Plan& plan, double max_fraction, Rng& rng) {
   }
   std::sort(routed.begin(), routed.end());  // independent of the route order
   const NodeIndex centre = routed[rng.below(routed.size())];
-  switch (rng.below(4)) {
+  auto kind = rng.below(4);
+  if (kind == 0 && plan.route_size(plan.route_of(centre)) > max_targets) kind = 1;  // a string of it
+  switch (kind) {
     case 0: {  // one whole route
       plan.clear_route(plan.route_of(centre));
       return;
@@ -69,7 +72,7 @@ void recreate_randomly(Plan& plan, Rng& rng) {
   recreate_randomly(plan, rng, every_target);
 }
 
-void recreate_randomly(Plan& plan, Rng& rng, UnroutedScreen& screen) {
+void recreate_randomly(Plan& plan, Rng& rng, UnroutedScreen& screen, const Deadline* deadline) {
   std::vector<NodeIndex> order = screen.on_some_route();
   std::sort(order.begin(), order.end());
   std::erase_if(order, [&](NodeIndex u) { return plan.instance().score(u) <= 0; });
@@ -107,6 +110,7 @@ void recreate_randomly(Plan& plan, Rng& rng, UnroutedScreen& screen) {
     for (std::size_t k = 0; k < keyed.size(); ++k) order[k] = keyed[k].second;
   }
   for (NodeIndex u : order) {
+    if (deadline != nullptr && deadline->expired()) return;
     int route = -1;
     int gap = -1;
     cheapest(u, route, gap);

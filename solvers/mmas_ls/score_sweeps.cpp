@@ -16,6 +16,11 @@ namespace {
 // Insert-and-shorten tries targets that overflow a route by at most this share of its length:
 // 2-opt / Or-opt rarely win back more.
 constexpr double kNearMissOverflow = 0.05;
+// On large instances routes are long (100 targets and more) and each evaluation re-optimises a copy
+// of the whole route, O(k²) per sweep: 5 % of such a route is several legs, which let so many
+// targets through that insert-and-shorten took half of a run on 10 000 targets. There the overflow
+// allowed is this share of the route's mean leg (about what one 2-opt or Or-opt move wins back).
+constexpr double kNearMissLegShare = 0.5;
 
 // The unrouted targets some route tries, highest score first (ties by index).
 std::vector<NodeIndex> unrouted_by_score(const Plan& plan, UnroutedScreen& screen) {
@@ -174,7 +179,8 @@ bool LocalSearch::drop_and_fill_sweep(Plan& plan) const {
 }
 
 // Only the near misses: targets whose cheapest insertion overflows a route by at most
-// kNearMissOverflow of its length; the first that fits after shortening goes in.
+// kNearMissOverflow of its length (on large instances: of its mean leg, see kNearMissLegShare); the
+// first that fits after shortening goes in.
 bool LocalSearch::insert_and_shorten_sweep(Plan& plan) const {
   const Instance& instance = plan.instance();
   UnroutedScreen screen = this->screen(plan);
@@ -189,7 +195,9 @@ bool LocalSearch::insert_and_shorten_sweep(Plan& plan) const {
         if (!screen.tries(r, u)) continue;
         const routes::Insertion insertion = plan.cheapest_insertion(r, u);
         const Distance overflow = plan.length(r) + insertion.cost - instance.flight_range();
-        if (overflow > kNearMissOverflow * plan.length(r)) continue;
+        const Distance allowed = screen_unrouted_ ? kNearMissLegShare * plan.length(r) / (plan.route_size(r) + 1)
+                                                  : kNearMissOverflow * plan.length(r);
+        if (overflow > allowed) continue;
         const InsertAndShorten::Move move{u, r, insertion.gap};
         const auto delta = insert_and_shorten_.evaluate(plan, move);
         if (delta && improves(*delta)) {
