@@ -48,7 +48,7 @@ Colony::Colony(const Instance& instance, const MmasLsParams& params, const Deadl
   for (NodeIndex t : instance.reachable_targets()) score_bound_ += static_cast<double>(instance.score(t));
   if (score_bound_ <= 0.0) score_bound_ = 1.0;
   if (sparse_) {
-    build_candidate_tables();
+    build_candidate_tables(deadline);
     return;
   }
   const auto arcs = static_cast<std::size_t>(nodes_) * static_cast<std::size_t>(nodes_);
@@ -81,7 +81,7 @@ Colony::Colony(const Instance& instance, const MmasLsParams& params, const Deadl
   }
 }
 
-void Colony::build_candidate_tables() {
+void Colony::build_candidate_tables(const Deadline* deadline) {
   const Instance& instance = *instance_;
   const auto stride = static_cast<std::size_t>(params_.candidates);
   const auto slots = static_cast<std::size_t>(nodes_) * stride;
@@ -89,11 +89,14 @@ void Colony::build_candidate_tables() {
   tau_.assign(slots, 1.0);
   weight_.assign(slots, 0.0);
   candidates_.resize(static_cast<std::size_t>(nodes_));
+  // The k-d tree lists take seconds on 100 000 targets: not when the run is over already.
+  if (deadline != nullptr && deadline->expired()) return;
   std::vector<char> reachable(static_cast<std::size_t>(nodes_), 0);
   for (NodeIndex t : instance.reachable_targets()) reachable[static_cast<std::size_t>(t)] = 1;
   const uavcover::NeighbourLists nearest(instance, kCandidateSearchFactor * params_.candidates);
   std::vector<std::pair<double, NodeIndex>> ranked;
   for (NodeIndex i = 0; i < nodes_; ++i) {
+    if (i % 1024 == 0 && deadline != nullptr && deadline->expired()) return;  // unusable, as above
     ranked.clear();
     for (NodeIndex j : nearest.of(i)) {
       if (reachable[static_cast<std::size_t>(j)] && instance.score(j) > 0) ranked.emplace_back(-eta_power(i, j), j);

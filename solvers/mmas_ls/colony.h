@@ -51,7 +51,7 @@ class Colony {
   static constexpr std::size_t kNoSlot = ~std::size_t{0};
   // The arc's entry in the tables; in sparse mode kNoSlot for an arc that is not a candidate.
   std::size_t slot(NodeIndex from, NodeIndex to) const;
-  void build_candidate_tables();  // sparse mode
+  void build_candidate_tables(const Deadline* deadline);  // sparse mode
   double eta_power(NodeIndex from, NodeIndex to) const;
   void set_limits(Score best_score);
   double quality(Score score) const;

@@ -28,8 +28,8 @@ LocalSearch::LocalSearch(const Instance& instance, int neighbours, const Deadlin
     : neighbours_(nearest_targets(instance, neighbours)),
       screen_unrouted_(is_large_instance(instance)),
       deadline_(deadline),
-      route_shortening_(symmetric_distances(instance), deadline),
-      insert_and_shorten_(symmetric_distances(instance), deadline) {}
+      route_shortening_(symmetric_distances(instance), deadline, screen_unrouted_ ? &neighbours_ : nullptr),
+      insert_and_shorten_(symmetric_distances(instance), deadline, screen_unrouted_ ? &neighbours_ : nullptr) {}
 
 bool LocalSearch::improve(Plan& plan, Neighbourhood neighbourhood) const {
   bool changed = false;

@@ -3,6 +3,7 @@
 namespace uavcover::mmas_ls {
 
 bool RouteShortening::two_opt(Plan& plan, int r) const {
+  if (near_ != nullptr) return two_opt_near(plan, r);
   bool changed = false;
   bool again = true;
   while (again) {
@@ -16,6 +17,47 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
         if (delta && improves(*delta)) {
           two_opt_.apply(plan, move);
           changed = again = true;
+        }
+      }
+    }
+  }
+  return changed;
+}
+
+// The reversals that make a node adjacent to one of its nearest targets on the same route (the
+// start depot to the new first target, the new last target to the end depot included).
+bool RouteShortening::two_opt_near(Plan& plan, int r) const {
+  const NodeIndex end = plan.instance().end_depot();
+  const auto& near = *near_;
+  const auto try_reversal = [&](int first, int last) {
+    if (first >= last) return false;
+    const TwoOpt::Move move{r, first, last};
+    const auto delta = two_opt_.evaluate(plan, move);
+    if (!delta || !improves(*delta)) return false;
+    two_opt_.apply(plan, move);
+    return true;
+  };
+  bool changed = false;
+  bool again = true;
+  while (again) {
+    again = false;
+    if (out_of_time()) return changed;
+    for (NodeIndex v : near[static_cast<std::size_t>(Instance::start_depot())]) {
+      if (plan.route_of(v) == r && try_reversal(0, plan.position_of(v))) changed = again = true;
+    }
+    for (NodeIndex v : near[static_cast<std::size_t>(end)]) {
+      if (plan.route_of(v) == r && try_reversal(plan.position_of(v), plan.route_size(r) - 1)) changed = again = true;
+    }
+    for (int p = 0; p < plan.route_size(r); ++p) {
+      if (out_of_time()) return changed;
+      const NodeIndex u = plan.route(r)[static_cast<std::size_t>(p)];
+      for (NodeIndex v : near[static_cast<std::size_t>(u)]) {
+        if (plan.route_of(v) != r) continue;
+        // New leg u-v: reverse what lies between them (u's successor up to v, or v's successor up to u).
+        const int q = plan.position_of(v);
+        if (q > p ? try_reversal(p + 1, q) : try_reversal(q + 1, p)) {
+          changed = again = true;
+          break;  // u's neighbours moved
         }
       }
     }
@@ -43,8 +85,8 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
         const Distance removed = plan.d(p, q) - plan.d(p, first_node) - plan.d(last_node, q);
         if (removed >= 0.0) continue;  // taking the segment out saves nothing; no gap can win
         bool moved = false;
-        for (int gap = 0; gap <= size && !moved; ++gap) {
-          if (gap >= i && gap <= i + length) continue;
+        const auto try_gap = [&](int gap) {
+          if (gap < 0 || gap > size || (gap >= i && gap <= i + length)) return;
           const NodeIndex a = plan.node_before(r, gap);
           const NodeIndex b = plan.node_at_or_end(r, gap);
           const Distance base = removed - plan.d(a, b);
@@ -58,6 +100,19 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
               or_opt_.apply(plan, move);
               changed = again = moved = true;
               break;
+            }
+          }
+        };
+        if (near_ == nullptr) {
+          for (int gap = 0; gap <= size && !moved; ++gap) try_gap(gap);
+        } else {
+          // The gaps on either side of the segment ends' nearest targets on this route.
+          for (NodeIndex end_node : {first_node, last_node}) {
+            for (NodeIndex v : (*near_)[static_cast<std::size_t>(end_node)]) {
+              if (moved) break;
+              if (plan.route_of(v) != r) continue;
+              try_gap(plan.position_of(v));
+              if (!moved) try_gap(plan.position_of(v) + 1);
             }
           }
         }

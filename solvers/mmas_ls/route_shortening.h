@@ -1,6 +1,8 @@
 #pragma once
 // 2-opt and Or-opt on one route, swept to a local optimum: the intra-route part of the local
 // search's shortening, and the re-sequencing InsertAndShorten evaluates its moves with.
+#include <vector>
+
 #include "solvers/deadline.h"
 #include "solvers/mmas_ls/operators/or_opt.h"
 #include "solvers/mmas_ls/operators/two_opt.h"
@@ -11,7 +13,12 @@ class RouteShortening {
  public:
   // With a `deadline` (may be null) every sweep returns between two moves once it has expired (the
   // plan stays feasible; a sweep on a route of a thousand targets runs for seconds).
-  RouteShortening(bool symmetric, const Deadline* deadline) : two_opt_(symmetric), or_opt_(symmetric), deadline_(deadline) {}
+  // With `near` (each node's nearest targets; may be null, only used on symmetric distances) the
+  // sweeps are granular: 2-opt tries only the reversals that make a node adjacent to one of its
+  // nearest targets, Or-opt only the gaps next to the segment ends' nearest targets. Large
+  // instances (large_instance.h): a full sweep of a route of 1 000 targets is 10^6 moves.
+  RouteShortening(bool symmetric, const Deadline* deadline, const std::vector<std::vector<NodeIndex>>* near = nullptr)
+      : two_opt_(symmetric), or_opt_(symmetric), deadline_(deadline), near_(symmetric ? near : nullptr) {}
 
   // First-improvement 2-opt on route r until no reversal shortens it; true when it changed the route.
   bool two_opt(Plan& plan, int r) const;
@@ -22,9 +29,11 @@ class RouteShortening {
 
  private:
   bool out_of_time() const { return deadline_ != nullptr && deadline_->expired(); }
+  bool two_opt_near(Plan& plan, int r) const;
   TwoOpt two_opt_;
   OrOpt or_opt_;
   const Deadline* deadline_;
+  const std::vector<std::vector<NodeIndex>>* near_;
 };
 
 }  // namespace uavcover::mmas_ls

@@ -21,7 +21,9 @@ class InsertAndShorten {
     int gap = -1;
   };
   // With a `deadline` (may be null) the shortening stops between two moves once it has expired.
-  InsertAndShorten(bool symmetric, const Deadline* deadline) : shortening_(symmetric, deadline) {}
+  // `near`: granular shortening (RouteShortening), may be null.
+  InsertAndShorten(bool symmetric, const Deadline* deadline, const std::vector<std::vector<NodeIndex>>* near = nullptr)
+      : shortening_(symmetric, deadline, near) {}
   const char* name() const { return "insert-and-shorten"; }
   std::optional<Delta> evaluate(const Plan& plan, const Move& move) const;
   void apply(Plan& plan, const Move& move) const;
