@@ -83,7 +83,7 @@ void recreate_randomly(Plan& plan, Rng& rng, UnroutedScreen& screen, const Deadl
     Distance best_cost = 0.0;
     for (int r = 0; r < plan.num_routes(); ++r) {
       if (!screen.tries(r, u)) continue;
-      const routes::Insertion insertion = plan.cheapest_insertion(r, u);
+      const routes::Insertion insertion = screen.insertion(r, u);
       if ((best_route < 0 || insertion.cost < best_cost) && plan.fits(plan.length(r) + insertion.cost)) {
         best_route = r;
         best_gap = insertion.gap;

@@ -53,9 +53,10 @@ bool LocalSearch::insert_sweep(Plan& plan) const {
     // Route-major; the choice does not depend on the order (ties: the lower target, then the lower
     // route, which is met first for a given target).
     for (int r = 0; r < routes; ++r) {
+      if (out_of_time()) return changed;
       for (NodeIndex u : screen.for_route(r)) {
         if (instance.score(u) <= 0 || plan.is_routed(u)) continue;
-        const routes::Insertion insertion = plan.cheapest_insertion(r, u);
+        const routes::Insertion insertion = screen.insertion(r, u);
         if (!plan.fits(plan.length(r) + insertion.cost)) continue;
         const double priority = insertion_priority(instance.score(u), insertion.cost);
         if (priority > best_priority || (priority == best_priority && u < best_node)) {
@@ -138,7 +139,7 @@ bool LocalSearch::ejection_insert_sweep(Plan& plan) const {
           const NodeIndex v = plan.route(ra)[static_cast<std::size_t>(i)];
           for (int rb = 0; rb < routes; ++rb) {
             if (rb == ra) continue;
-            const routes::Insertion into = plan.cheapest_insertion(rb, v);
+            const routes::Insertion into = screen.insertion(rb, v);
             if (!plan.fits(plan.length(rb) + into.cost)) continue;
             const Delta delta{instance.score(u), reduced + cost - plan.length(ra) + into.cost};
             if (!best_move || preferred(delta, best_delta)) {
@@ -193,7 +194,7 @@ bool LocalSearch::insert_and_shorten_sweep(Plan& plan) const {
       if (instance.score(u) <= 0 || plan.is_routed(u)) continue;
       for (int r = 0; r < plan.num_routes(); ++r) {
         if (!screen.tries(r, u)) continue;
-        const routes::Insertion insertion = plan.cheapest_insertion(r, u);
+        const routes::Insertion insertion = screen.insertion(r, u);
         const Distance overflow = plan.length(r) + insertion.cost - instance.flight_range();
         const Distance allowed = screen_unrouted_ ? kNearMissLegShare * plan.length(r) / (plan.route_size(r) + 1)
                                                   : kNearMissOverflow * plan.length(r);

@@ -39,6 +39,24 @@ bool UnroutedScreen::tries(int r, NodeIndex u) {
   return std::binary_search(near.begin(), near.end(), u);
 }
 
+routes::Insertion UnroutedScreen::insertion(int r, NodeIndex u) const {
+  const routes::Plan& plan = *plan_;
+  if (neighbours_ == nullptr || plan.route_size(r) == 0) return plan.cheapest_insertion(r, u);
+  routes::Insertion best;
+  const auto try_gap = [&](int gap) {
+    const Distance cost = plan.insertion_cost(r, gap, u);
+    if (cost < best.cost || (cost == best.cost && gap < best.gap)) best = {gap, cost};
+  };
+  try_gap(0);
+  try_gap(plan.route_size(r));
+  for (NodeIndex v : (*neighbours_)[static_cast<std::size_t>(u)]) {
+    if (plan.route_of(v) != r) continue;
+    try_gap(plan.position_of(v));
+    try_gap(plan.position_of(v) + 1);
+  }
+  return best;
+}
+
 std::vector<NodeIndex> UnroutedScreen::on_some_route() {
   const routes::Plan& plan = *plan_;
   if (neighbours_ == nullptr) return plan.unrouted();

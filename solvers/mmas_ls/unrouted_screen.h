@@ -27,6 +27,12 @@ class UnroutedScreen {
   // The unrouted targets some route tries: without a screen the plan's unrouted list (in its
   // order), with one their union in index order.
   std::vector<NodeIndex> on_some_route();
+  // Where u goes into route r and at what extra length: without a screen the exact cheapest gap
+  // (the plan's cache, O(route size) after the route changed); with one the cheapest of the gaps
+  // next to u's nearest targets on route r and at the two depots, O(list size): refilling the cache
+  // for every candidate of a route of 1 000 targets after each insertion took seconds per insertion
+  // sweep on 100 000 targets. Ties: the lower gap.
+  routes::Insertion insertion(int r, NodeIndex u) const;
 
  private:
   const routes::Plan* plan_;
