@@ -82,6 +82,9 @@ Colony::Colony(const Instance& instance, const MmasLsParams& params, const Deadl
 }
 
 void Colony::build_candidate_tables(const Deadline* deadline) {
+  // The tables and the k-d tree lists take seconds on 100 000 targets on a loaded machine: not when
+  // the run is over already.
+  if (deadline != nullptr && deadline->expired()) return;
   const Instance& instance = *instance_;
   const auto stride = static_cast<std::size_t>(params_.candidates);
   const auto slots = static_cast<std::size_t>(nodes_) * stride;
@@ -89,8 +92,6 @@ void Colony::build_candidate_tables(const Deadline* deadline) {
   tau_.assign(slots, 1.0);
   weight_.assign(slots, 0.0);
   candidates_.resize(static_cast<std::size_t>(nodes_));
-  // The k-d tree lists take seconds on 100 000 targets: not when the run is over already.
-  if (deadline != nullptr && deadline->expired()) return;
   std::vector<char> reachable(static_cast<std::size_t>(nodes_), 0);
   for (NodeIndex t : instance.reachable_targets()) reachable[static_cast<std::size_t>(t)] = 1;
   const uavcover::NeighbourLists nearest(instance, kCandidateSearchFactor * params_.candidates);

@@ -84,6 +84,9 @@ class MmasLsSolver final : public Solver {
     result.stats.bound = static_cast<double>(bound);
 
     const LocalSearch local_search(instance, params_.neighbours, &context.deadline);
+    // Built before the first local search, which may run to the deadline: on 100 000 targets the
+    // tables take seconds that could not be interrupted after it.
+    Colony colony(instance, params_, &context.deadline);
     Plan best = Plan::from_solution(instance, nearest_neighbour_routes(instance));
     local_search.run(best);
     Plan restart_best = best;
@@ -94,7 +97,6 @@ class MmasLsSolver final : public Solver {
     const int restart_limit =
         params_.restart_after > 0 ? params_.restart_after : std::max(25, stall_limit / 4);
 
-    Colony colony(instance, params_, &context.deadline);
     colony.reset(best.score());
     long long iteration = 0;
     long long since_improvement = 0;
