@@ -43,7 +43,11 @@ double Colony::eta_power(NodeIndex from, NodeIndex to) const {
 }
 
 Colony::Colony(const Instance& instance, const MmasLsParams& params, const Deadline* deadline)
-    : instance_(&instance), params_(params), nodes_(instance.num_nodes()), sparse_(is_large_instance(instance)) {
+    : instance_(&instance),
+      params_(params),
+      deadline_(deadline),
+      nodes_(instance.num_nodes()),
+      sparse_(is_large_instance(instance)) {
   score_bound_ = 0.0;
   for (NodeIndex t : instance.reachable_targets()) score_bound_ += static_cast<double>(instance.score(t));
   if (score_bound_ <= 0.0) score_bound_ = 1.0;
@@ -184,11 +188,19 @@ Plan Colony::construct(Rng& rng) const {
   std::vector<NodeIndex> choices;
   std::vector<double> weights;
   std::vector<char> taken(static_cast<std::size_t>(instance.num_nodes()), 0);
+  long long steps = 0;
+  bool stopped = false;
   for (int r = 0; r < plan.num_routes(); ++r) {
     std::vector<NodeIndex> route;
     NodeIndex current = Instance::start_depot();
     Distance flown = 0.0;
     while (true) {
+      // An ant on 100 000 targets takes seconds (its fallback scans): it stops at the deadline,
+      // with the routes so far (feasible).
+      if (++steps % 64 == 0 && deadline_ != nullptr && deadline_->expired()) {
+        stopped = true;
+        break;
+      }
       const auto feasible = [&](NodeIndex j) {
         return !taken[static_cast<std::size_t>(j)] &&
                fits_range(flown + instance.distance(current, j) + instance.distance(j, end),
@@ -238,6 +250,7 @@ Plan Colony::construct(Rng& rng) const {
       current = next;
     }
     plan.assign(r, std::move(route));
+    if (stopped) break;
   }
   return plan;
 }

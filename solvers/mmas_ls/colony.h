@@ -35,7 +35,7 @@ class Colony {
   // Caches tau^alpha * eta^beta; call after reset/update, before constructing.
   void prepare();
 
-  // One ant's routes (feasible; no local search yet).
+  // One ant's routes (feasible; no local search yet). Cut short once the colony's deadline expires.
   Plan construct(Rng& rng) const;
 
   double tau_min() const { return tau_min_; }
@@ -58,6 +58,7 @@ class Colony {
 
   const Instance* instance_;
   MmasLsParams params_;
+  const Deadline* deadline_;       // may be null
   int nodes_;
   bool sparse_;                    // tables per candidate slot (node * candidates + slot), not per arc
   double score_bound_;             // sum of reachable scores; qualities are relative to it
