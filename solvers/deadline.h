@@ -24,7 +24,8 @@ class Deadline {
 
   bool has_limit() const { return end_ != Clock::time_point::max(); }
   bool stop_requested() const { return stop_flag_ != nullptr && stop_flag_->load(std::memory_order_relaxed); }
-  bool expired() const { return stop_requested() || Clock::now() >= end_; }
+  // Without a limit the clock is not read: LP event handlers ask at every simplex iteration.
+  bool expired() const { return stop_requested() || (has_limit() && Clock::now() >= end_); }
   double elapsed_s() const { return std::chrono::duration<double>(Clock::now() - start_).count(); }
   // Seconds left; +infinity without a limit.
   double remaining_s() const {

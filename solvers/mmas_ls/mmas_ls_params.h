@@ -26,7 +26,9 @@ struct MmasLsParams {
   // `pool_interval` iterations without improvement; 0 = off.
   int pool_interval = 50;
   int pool_capacity = 3000;     // routes kept in the pool (the oldest half is dropped beyond)
-  int pool_nodes = 200;         // CBC node limit per recombination
+  int pool_nodes = 50;          // CBC node limit per recombination
+  int pool_columns = 1500;      // routes CBC sees per recombination, best-ranked first; 0 = the whole pool
+  double pool_backoff = 1.0;    // each fruitless recombination multiplies the wait before the next
 
   static constexpr param::SetInfo kParameterSet{"mmas-ls", "mmas-ls (docs/mmas-ls.md)", param::Naming::key};
   static auto parameters() {
@@ -97,6 +99,15 @@ struct MmasLsParams {
             .with_flag("--pool-nodes")
             .with_help("CBC node limit per recombination")
             .at_least(1),
+        param::declare("pool_columns", &P::pool_columns)
+            .with_flag("--pool-columns")
+            .with_help("routes CBC sees per recombination, those of the best plans first")
+            .at_least(0)
+            .zero_meaning("the whole pool"),
+        param::declare("pool_backoff", &P::pool_backoff)
+            .with_flag("--pool-backoff")
+            .with_help("factor on the wait before the next recombination after one that gains nothing")
+            .at_least(1.0),
     };
   }
 

@@ -1,6 +1,7 @@
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 
 #include <algorithm>
+#include <ctime>
 #include <optional>
 #include <thread>
 #include <vector>
@@ -105,6 +106,19 @@ class MmasLsSolver final : public Solver {
     int recombinations = 0;
     int recombination_gains = 0;
     double recombination_time = 0.0;
+    // The next recombination waits for this many iterations without improvement; the wait grows
+    // by pool_backoff after each recombination that gains nothing, and starts again on a gain.
+    double recombination_wait = params_.pool_interval;
+    double next_recombination = recombination_wait;
+    // When the best was found, wall clock and this process's CPU time (for time-to-target figures;
+    // reported, never used by the search).
+    double best_found_s = 0.0;
+    double best_found_cpu_s = 0.0;
+    const std::clock_t cpu_start = std::clock();
+    const auto found_best = [&] {
+      best_found_s = context.deadline.elapsed_s();
+      best_found_cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+    };
 
     while (best.score() < bound) {
       if (params_.iterations > 0 && iteration >= params_.iterations) break;
@@ -170,6 +184,7 @@ class MmasLsSolver final : public Solver {
         best = winner;
         since_improvement = 0;
         best_iteration = iteration;
+        found_best();
       } else if (!is_better(best.objective(), winner.objective())) {
         best = winner;  // as good: move along the plateau, which diversifies the ruin steps
       }
@@ -178,27 +193,38 @@ class MmasLsSolver final : public Solver {
         since_restart_improvement = 0;
       }
       // Recombine the pool's routes when the search has stalled for a while and met new routes.
-      if (params_.pool_interval > 0 && since_improvement > 0 && since_improvement % params_.pool_interval == 0 &&
-          pool.added_since_recombination() > 0) {
-        ++recombinations;
-        const double recombination_start = context.deadline.elapsed_s();
-        std::optional<Plan> combined = pool.recombine(best, context.deadline, params_.pool_nodes);
-        recombination_time += context.deadline.elapsed_s() - recombination_start;
-        if (combined) {
-          local_search.run(*combined);
-          pool.add(*combined);
-          if (is_better(combined->objective(), best.objective())) {
-            best = *combined;
-            since_improvement = 0;
-            best_iteration = iteration;
-            ++recombination_gains;
-            if (!chains.empty()) {
-              chains[0] = best;
-              chain_best[0] = best;
-              chain_stall[0] = 0;
+      if (since_improvement == 0) {
+        recombination_wait = params_.pool_interval;
+        next_recombination = recombination_wait;
+      }
+      if (params_.pool_interval > 0 && static_cast<double>(since_improvement) >= next_recombination) {
+        if (pool.added_since_recombination() > 0) {
+          ++recombinations;
+          const double recombination_start = context.deadline.elapsed_s();
+          std::optional<Plan> combined = pool.recombine(best, context.deadline, params_.pool_nodes,
+                                                        static_cast<std::size_t>(params_.pool_columns));
+          recombination_time += context.deadline.elapsed_s() - recombination_start;
+          if (combined) {
+            local_search.run(*combined);
+            pool.add(*combined);
+            if (is_better(combined->objective(), best.objective())) {
+              best = *combined;
+              since_improvement = 0;
+              best_iteration = iteration;
+              found_best();
+              ++recombination_gains;
+              if (!chains.empty()) {
+                chains[0] = best;
+                chain_best[0] = best;
+                chain_stall[0] = 0;
+              }
             }
           }
+          if (since_improvement > 0) recombination_wait *= params_.pool_backoff;
         }
+        next_recombination = since_improvement == 0 ? params_.pool_interval
+                                                    : static_cast<double>(since_improvement) + recombination_wait;
+        if (since_improvement == 0) recombination_wait = params_.pool_interval;
       }
 
       ++since_restart;
@@ -238,6 +264,8 @@ class MmasLsSolver final : public Solver {
                             {"recombination_gains", recombination_gains},
                             {"pool_routes", pool.size()},
                             {"recombination_time_s", recombination_time},
+                            {"best_found_s", best_found_s},
+                            {"best_found_cpu_s", best_found_cpu_s},
                             {"reachable_targets", reachable.size()},
                             {"score_bound", bound}};
     return result;

@@ -25,6 +25,7 @@ void RoutePool::add(const Plan& plan) {
     const auto found = index_of_.find(key);
     if (found != index_of_.end()) {
       PooledRoute& known = routes_[found->second];
+      known.plan_score = std::max(known.plan_score, plan.score());
       if (plan.length(r) < known.length - 1e-9) {
         known.targets = plan.route(r);
         known.length = plan.length(r);
@@ -35,7 +36,7 @@ void RoutePool::add(const Plan& plan) {
     Score score = 0;
     for (NodeIndex t : key) score += plan.instance().score(t);
     index_of_.emplace(std::move(key), routes_.size());
-    routes_.push_back({plan.route(r), plan.length(r), score, counter_++});
+    routes_.push_back({plan.route(r), plan.length(r), score, plan.score(), counter_++});
     ++fresh_;
   }
   if (routes_.size() > capacity_) forget_oldest_half();
@@ -56,10 +57,52 @@ void RoutePool::forget_oldest_half() {
   for (std::size_t k = 0; k < routes_.size(); ++k) index_of_.emplace(target_set(routes_[k].targets), k);
 }
 
-std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& deadline, int max_nodes) {
+std::vector<std::size_t> RoutePool::columns_for(const std::vector<std::size_t>& start,
+                                                std::size_t max_columns) const {
+  std::vector<std::size_t> slots(routes_.size());
+  for (std::size_t k = 0; k < slots.size(); ++k) slots[k] = k;
+  if (max_columns == 0 || routes_.size() <= max_columns) return slots;
+  std::vector<char> chosen(routes_.size(), 0);
+  for (std::size_t k : start) chosen[k] = 1;
+  std::sort(slots.begin(), slots.end(), [this](std::size_t a, std::size_t b) {
+    if (routes_[a].plan_score != routes_[b].plan_score) return routes_[a].plan_score > routes_[b].plan_score;
+    return routes_[a].added > routes_[b].added;
+  });
+  std::size_t count = start.size();
+  for (std::size_t k : slots) {
+    if (count >= max_columns) break;
+    if (chosen[k] == 0) {
+      chosen[k] = 1;
+      ++count;
+    }
+  }
+  std::vector<std::size_t> columns;
+  for (std::size_t k = 0; k < routes_.size(); ++k) {
+    if (chosen[k] != 0) columns.push_back(k);
+  }
+  return columns;
+}
+
+std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& deadline, int max_nodes,
+                                         std::size_t max_columns) {
   const Instance& instance = incumbent.instance();
   fresh_ = 0;
   if (routes_.empty() || deadline.expired()) return std::nullopt;
+  // The incumbent's routes: CBC's first solution, and always among the columns.
+  std::vector<std::size_t> start_slots;
+  bool have_start = true;
+  for (int r = 0; r < incumbent.num_routes() && have_start; ++r) {
+    if (incumbent.route_size(r) == 0) continue;
+    const auto found = index_of_.find(target_set(incumbent.route(r)));
+    if (found == index_of_.end()) {
+      have_start = false;
+      break;
+    }
+    start_slots.push_back(found->second);
+  }
+  if (!have_start) start_slots.clear();
+  const std::vector<std::size_t> columns = columns_for(start_slots, max_columns);
+
   // One binary per pooled route; routes may share targets, each target's score counts once
   // (coverage rows). Maximise score, then (with a weight too small to trade any score) minimise
   // the chosen routes' total length.
@@ -70,7 +113,8 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   shape.length_weight = 0.5 / (static_cast<double>(instance.uavs()) * std::max(1.0, instance.flight_range()) + 1.0);
   for (NodeIndex t = 0; t < instance.num_nodes(); ++t) shape.target_scores.push_back(static_cast<double>(instance.score(t)));
   RouteModel model(shape);
-  for (const PooledRoute& route : routes_) {
+  for (std::size_t slot : columns) {
+    const PooledRoute& route = routes_[slot];
     model.add_route(std::vector<int>(route.targets.begin(), route.targets.end()), static_cast<double>(route.score),
                     route.length);
   }
@@ -83,25 +127,21 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   options.cbc.number_before_trust = 0;
   options.root_first = true;
   // The incumbent as CBC's first solution, so that the tree is pruned from the start.
-  std::vector<int> start;
-  bool have_start = true;
-  for (int r = 0; r < incumbent.num_routes() && have_start; ++r) {
-    if (incumbent.route_size(r) == 0) continue;
-    const auto found = index_of_.find(target_set(incumbent.route(r)));
-    if (found == index_of_.end()) {
-      have_start = false;
-      break;
+  if (have_start) {
+    std::vector<int> start;
+    for (std::size_t slot : start_slots) {
+      start.push_back(static_cast<int>(std::lower_bound(columns.begin(), columns.end(), slot) - columns.begin()));
     }
-    start.push_back(static_cast<int>(found->second));
+    options.start = std::move(start);
   }
-  if (have_start) options.start = std::move(start);
   // The routes CBC picks are checked below, whether or not the search was proven or cut short.
   const RouteModel::Packing packing = model.pack(options, deadline);
+  columns_offered_ += static_cast<long long>(columns.size());
   if (!packing.has_solution) return std::nullopt;
 
   // The chosen routes; a target served twice stays where removing it would save the least.
   std::vector<std::vector<NodeIndex>> picked;
-  for (const int r : packing.chosen) picked.push_back(routes_[static_cast<std::size_t>(r)].targets);
+  for (const int r : packing.chosen) picked.push_back(routes_[columns[static_cast<std::size_t>(r)]].targets);
   // The detour through the target, even for a route's only target (unlike Plan::removal_gain,
   // which counts the whole round trip there): the rule the recombination has always kept.
   const auto removal_gain = [&](const std::vector<NodeIndex>& route, std::size_t k) {

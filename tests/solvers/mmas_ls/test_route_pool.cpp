@@ -50,7 +50,8 @@ TEST(RoutePool, EmptyPoolGivesNothing) {
   EXPECT_FALSE(pool.recombine(Plan(instance), Deadline(), 100).has_value());
 }
 
-TEST(RoutePool, CombinesRoutesOfDifferentPlansAndKeepsSharedTargetsOnce) {
+// Two 5-score targets east of the base, two west, a 1-score one between them.
+Instance two_sides_instance() {
   InstanceBuilder builder;
   builder.name("two-sides");
   builder.add_node(0, Point{0.0, 0.0}, 0);
@@ -61,7 +62,11 @@ TEST(RoutePool, CombinesRoutesOfDifferentPlansAndKeepsSharedTargetsOnce) {
   builder.add_node(5, Point{0.0, 1.0}, 1);   // near the base, on both plans' routes
   builder.add_node(6, Point{0.0, 0.0}, 0);
   builder.fleet(2, 8.0);
-  const Instance instance = builder.build();
+  return builder.build();
+}
+
+TEST(RoutePool, CombinesRoutesOfDifferentPlansAndKeepsSharedTargetsOnce) {
+  const Instance instance = two_sides_instance();
   // Each plan has one good route and one poor one; together the good ones serve 21 of 21.
   const Plan east = plan_of(instance, {{5, 2, 1}, {}});
   const Plan west = plan_of(instance, {{3, 4, 5}, {}});
@@ -77,6 +82,35 @@ TEST(RoutePool, CombinesRoutesOfDifferentPlansAndKeepsSharedTargetsOnce) {
   EXPECT_EQ(combined->score(), 21);
   EXPECT_EQ(combined->covered(), 5);  // target 5 once
   EXPECT_EQ(pool.added_since_recombination(), 0U);
+}
+
+// With a column cap CBC sees the incumbent's routes and then the routes of the best plans, not the
+// newest: an older route of an 11-score plan beats a newer one of a 5-score plan.
+TEST(RoutePool, ColumnCapKeepsTheIncumbentAndRanksRoutesByTheirBestPlan) {
+  const Instance instance = two_sides_instance();
+  const Plan east = plan_of(instance, {{5, 2, 1}, {}});
+  const Plan west = plan_of(instance, {{3, 4, 5}, {}});
+  const Plan poor = plan_of(instance, {{3}, {}});
+  const auto pool_of_three = [&] {
+    RoutePool pool(10);
+    pool.add(west);
+    pool.add(east);
+    pool.add(poor);
+    return pool;
+  };
+  RoutePool capped = pool_of_three();
+  const auto two = capped.recombine(east, Deadline(), 100, 2);
+  ASSERT_TRUE(two.has_value());
+  EXPECT_TRUE(valid(*two));
+  EXPECT_EQ(two->score(), 21);  // east + west; east + the poor route would give 16
+  EXPECT_EQ(capped.columns_offered(), 2);
+  RoutePool alone = pool_of_three();
+  const auto one = alone.recombine(east, Deadline(), 100, 1);
+  ASSERT_TRUE(one.has_value());
+  EXPECT_EQ(one->score(), 11);  // only the incumbent's route
+  RoutePool whole = pool_of_three();
+  ASSERT_TRUE(whole.recombine(east, Deadline(), 100, 0).has_value());
+  EXPECT_EQ(whole.columns_offered(), 3);
 }
 
 TEST(RoutePool, HoldsOneEntryPerSetAndForgetsTheOldestBeyondCapacity) {

@@ -142,7 +142,8 @@ TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
             R"("tau_max_rule":"initial","tau_min_schedule":"total","trails":"symmetric"})");
   EXPECT_EQ(defaults.mmas_ls.to_json().dump(),
             R"({"acceptance":0.03,"alpha":1.0,"ants":3,"beta":2.0,"candidates":20,"iterations":0,"neighbours":12,)"
-            R"("p_best":0.05,"perturbations":8,"pool_capacity":3000,"pool_interval":50,"pool_nodes":200,)"
+            R"("p_best":0.05,"perturbations":8,"pool_backoff":1.0,"pool_capacity":3000,"pool_columns":1500,)"
+            R"("pool_interval":50,"pool_nodes":50,)"
             R"("restart_after":0,"rho":0.2,"ruin_fraction":0.3,"score_exponent":1.0,"stall_iterations":0})");
   EXPECT_EQ(defaults.mip.to_json().dump(),
             R"({"cbc_cuts":false,"connectivity_cuts":true,"distance_phase":true,"incompatibility_cuts":true,)"
