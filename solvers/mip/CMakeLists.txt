@@ -2,6 +2,7 @@ target_sources(uavcover_solvers PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/arc_phase.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mip_params.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mip_solver.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/orienteering.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/route_bound.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/route_enumeration.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/top_cuts.cpp

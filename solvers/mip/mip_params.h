@@ -22,6 +22,9 @@ struct MipParams {
   // When the route bound leaves a gap: enumerate the routes a better solution would need and pack
   // them exactly (route_enumeration.h); the same share of the time left.
   bool route_enumeration = true;
+  // One UAV on a symmetric closed tour: solve both phases on the orienteering edge model
+  // (orienteering.h) instead of the route stages and the arc model.
+  bool orienteering_model = true;
   bool distance_phase = true;  // second phase: minimise distance with the optimal score fixed
   bool warm_start = true;      // start from the best of NN and `warm_start_solver`
   // The heuristic whose solution seeds CBC besides NN: "mmas-ls" (default: on subsampled ch150 it
@@ -59,6 +62,9 @@ struct MipParams {
         param::declare("route_enumeration", &P::route_enumeration)
             .with_flag("--no-route-enumeration")
             .with_help("no route enumeration when the route bound leaves a gap"),
+        param::declare("orienteering_model", &P::orienteering_model)
+            .with_flag("--no-orienteering-model")
+            .with_help("no orienteering edge model for one UAV (route stages and arc model instead)"),
         param::declare("cbc_cuts", &P::cbc_cuts).with_flag("--cbc-cuts").with_help("also run CBC's own cut generators"),
         param::declare("warm_start_solver", &P::warm_start_solver)
             .with_flag("--warm-start-solver")

@@ -16,6 +16,7 @@
 #include <OsiClpSolverInterface.hpp>
 
 #include "solvers/mip/arc_phase.h"
+#include "solvers/mip/orienteering.h"
 #include "solvers/mip/route_bound.h"
 #include "solvers/mip/route_enumeration.h"
 #include "solvers/mip/top_cuts.h"
@@ -432,6 +433,162 @@ BranchAndCutReport ProofPipeline::distance_branch_and_cut() {
   return report;
 }
 
+// One UAV on a symmetric closed tour: the orienteering edge model (orienteering.h) replaces the
+// route stages and the arc model in both phases (docs/mip.md, "The orienteering model"). Its
+// length budget is exact for one route, and its LP has ~K rows where the arc model's has ~2 arcs.
+class OrienteeringPath {
+ public:
+  OrienteeringPath(const TopFormulation& formulation, const Instance& instance, const MipParams& params,
+                   SolveContext& context)
+      : f_(formulation), instance_(instance), params_(params), context_(context),
+        model_(mip::build_orienteering_model(formulation)), lp_(mip::build_orienteering_lp(model_)),
+        counters_(std::make_shared<mip::OrienteeringCounters>()) {
+    for (int t = 1; t <= f_.num_targets(); ++t) {
+      reachable_score_ += f_.score[static_cast<std::size_t>(t)];
+      granularity_ = std::gcd(granularity_, f_.score[static_cast<std::size_t>(t)]);
+    }
+    if (granularity_ <= 0) granularity_ = 1;
+  }
+
+  void start_from(const Solution& solution) {
+    const auto routes = mip::local_routes(f_, instance_, solution);
+    if (routes.size() == 1 && mip::encode_orienteering_route(model_, routes.front(), incumbent_)) {
+      incumbent_score_ = score_of(incumbent_.data());
+    } else {
+      incumbent_.clear();
+    }
+  }
+
+  // Phase 1: the most score, capped by every reachable target's.
+  void score_phase() {
+    mip::OrienteeringPhaseSetup setup = setup_for(false);
+    if (!incumbent_.empty()) {
+      setup.start = &incumbent_;
+      setup.start_objective = -static_cast<double>(incumbent_score_);
+    }
+    score_ = mip::solve_orienteering_phase(lp_, setup);
+    if (!score_.best.empty()) {
+      incumbent_ = score_.best;
+      incumbent_score_ = score_of(incumbent_.data());
+    }
+    score_bound_ = reachable_score_;
+    if (std::isfinite(score_.bound)) score_bound_ = std::min(score_bound_, round_score_bound(-score_.bound, granularity_));
+    score_bound_ = std::max(score_bound_, incumbent_score_);
+    score_proven_ = score_.proven || incumbent_score_ == score_bound_;
+  }
+
+  // Phase 2: the shortest route at the proven score.
+  void distance_phase() {
+    if (!params_.distance_phase || !score_proven_ || incumbent_.empty()) return;
+    if (context_.deadline.expired()) {
+      distance_skipped_ = true;
+      return;
+    }
+    OsiClpSolverInterface distance_lp(lp_);
+    CoinPackedVector score_row_y;
+    for (int t = 1; t <= f_.num_targets(); ++t) {
+      distance_lp.setObjCoeff(model_.y_column(t), 0.0);
+      score_row_y.insert(model_.y_column(t), static_cast<double>(f_.score[static_cast<std::size_t>(t)]));
+    }
+    for (std::size_t e = 0; e < model_.edges.size(); ++e) distance_lp.setObjCoeff(model_.x_column(static_cast<int>(e)), model_.edges[e].length);
+    // Scores are integers: >= best - 0.5 is the same as = best.
+    distance_lp.addRow(score_row_y, static_cast<double>(incumbent_score_) - 0.5, COIN_DBL_MAX);
+    mip::OrienteeringPhaseSetup setup = setup_for(true);
+    setup.start = &incumbent_;
+    setup.start_objective = length_of(incumbent_.data());
+    setup.cutoff_increment = kDistanceCutoffIncrement;
+    distance_ = mip::solve_orienteering_phase(distance_lp, setup);
+    if (!distance_.best.empty() && score_of(distance_.best.data()) == incumbent_score_ &&
+        length_of(distance_.best.data()) <= length_of(incumbent_.data())) {
+      incumbent_ = distance_.best;
+    }
+  }
+
+  Solution solution() const {
+    if (incumbent_.empty()) return Solution{};
+    return mip::global_routes(f_, {mip::decode_orienteering_route(model_, incumbent_.data())});
+  }
+  Score score_bound() const { return score_bound_; }
+  bool score_proven() const { return score_proven_; }
+  const PhaseOutcome& score() const { return score_; }
+  const PhaseOutcome& distance() const { return distance_; }
+  bool distance_skipped() const { return distance_skipped_; }
+
+  void write_details(nlohmann::json& details, const SolverStats& stats, Score final_score, bool repaired) const {
+    const mip::OrienteeringCounters& counters = *counters_;
+    details["orienteering"] = {{"edges", model_.edges.size()}};
+    details["bound"] = score_bound_;
+    details["optimal"] = stats.optimal;
+    details["gap"] = score_bound_ > 0 ? static_cast<double>(score_bound_ - final_score) / static_cast<double>(score_bound_) : 0.0;
+    details["nodes"] = stats.iterations;
+    details["cuts"] = {{"connectivity", counters.subtour},
+                       {"incompatibility", counters.clique},
+                       {"infeasible_path", counters.infeasible_route},
+                       {"logical", counters.logical}};
+    details["separation_calls"] = counters.calls;
+    details["rejected_incumbents"] = counters.rejected_incumbents;
+    details["root_lp_bound"] = std::isfinite(score_.root_lp) ? nlohmann::json(-score_.root_lp) : nlohmann::json(nullptr);
+    details["phase"] = {{"score", phase_json(score_, -1.0)}, {"distance", phase_json(distance_, 1.0)}};
+    details["phase"]["score"]["proven"] = score_proven_;
+    details["phase"]["distance"]["skipped_for_time"] = distance_skipped_;
+    details["phase"]["distance"]["method"] = "branch-and-cut";
+    if (repaired) details["repaired"] = true;
+  }
+
+ private:
+  Score score_of(const double* values) const {
+    Score score = 0;
+    for (int t = 1; t <= f_.num_targets(); ++t) {
+      if (values[model_.y_column(t)] > 0.5) score += f_.score[static_cast<std::size_t>(t)];
+    }
+    return score;
+  }
+  Distance length_of(const double* values) const {
+    Distance length = 0.0;
+    for (std::size_t e = 0; e < model_.edges.size(); ++e) length += std::round(values[model_.x_column(static_cast<int>(e))]) * model_.edges[e].length;
+    return length;
+  }
+  mip::OrienteeringPhaseSetup setup_for(bool distance) {
+    mip::OrienteeringPhaseSetup setup;
+    setup.model = &model_;
+    setup.instance = &instance_;
+    setup.deadline = &context_.deadline;
+    setup.log = params_.log;
+    setup.counters = counters_;
+    if (context_.progress) {
+      setup.report = [this, distance](const CbcModel& model) {
+        Progress progress;
+        progress.iteration = model.getNodeCount();
+        if (model.bestSolution() != nullptr) {
+          progress.best_score = score_of(model.bestSolution());
+          progress.best_distance = length_of(model.bestSolution());
+        }
+        progress.bound = distance ? static_cast<double>(incumbent_score_)
+                                  : static_cast<double>(std::min(reachable_score_, round_score_bound(-model.getBestPossibleObjValue(), granularity_)));
+        context_.progress(progress);
+      };
+    }
+    return setup;
+  }
+
+  const TopFormulation& f_;
+  const Instance& instance_;
+  const MipParams& params_;
+  SolveContext& context_;
+  mip::OrienteeringModel model_;
+  OsiClpSolverInterface lp_;
+  std::shared_ptr<mip::OrienteeringCounters> counters_;
+  Score reachable_score_ = 0;
+  Score granularity_ = 0;
+  std::vector<double> incumbent_;
+  Score incumbent_score_ = 0;
+  PhaseOutcome score_;
+  PhaseOutcome distance_;
+  Score score_bound_ = 0;
+  bool score_proven_ = false;
+  bool distance_skipped_ = false;
+};
+
 // The details of a solve that got through preprocessing with targets to visit: every key written
 // here is listed in mip_solver.h and docs/mip.md.
 void write_details(nlohmann::json& details, const StageReports& reports, const ProofState& state,
@@ -540,6 +697,33 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   ProofPipeline pipeline(formulation, instance, params_, heuristic_, context);
   StageReports reports;
   reports.warm_start = pipeline.warm_start();
+  if (params_.orienteering_model && mip::orienteering_model_applies(formulation, instance)) {
+    steps.done("warm_start_and_route_bound");
+    OrienteeringPath orienteering(formulation, instance, params_, context);
+    if (reports.warm_start) orienteering.start_from(reports.warm_start->solution);
+    steps.done("lp_build");
+    orienteering.score_phase();
+    steps.done("score_phase");
+    orienteering.distance_phase();
+    steps.done("distance_phase");
+    Solution solution = orienteering.solution();
+    const bool repaired = repair_ranges(instance, solution);
+    result.solution = without_empty_routes(std::move(solution));
+    const Score final_score = objective(instance, result.solution).score;
+    result.stats.optimal = orienteering.score_proven() && !repaired && final_score == orienteering.score_bound();
+    result.stats.bound = static_cast<double>(orienteering.score_bound());
+    result.stats.iterations = orienteering.score().nodes + orienteering.distance().nodes;
+    result.stats.interrupted = orienteering.score().stopped || orienteering.distance().stopped || orienteering.distance_skipped();
+    details["step_times_s"] = steps.json();
+    if (reports.warm_start) {
+      details["warm_start"] = {{"source", reports.warm_start->source},
+                               {"score", reports.warm_start->value.score},
+                               {"distance", reports.warm_start->value.distance}};
+    }
+    orienteering.write_details(details, result.stats, final_score, repaired);
+    result.stats.time_s = context.deadline.elapsed_s();
+    return result;
+  }
   reports.score_column_generation = pipeline.score_column_generation(reports.warm_start);
   reports.score_enumeration = pipeline.score_enumeration();
   steps.done("warm_start_and_route_bound");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
 #include <vector>
 
@@ -54,19 +55,6 @@ double max_flow(std::vector<double>& residual, int nodes, int sink, double enoug
     flow += bottleneck;
   }
   return flow;
-}
-
-// Inserts the cut unless CBC already holds the same one; returns whether it was new.
-bool insert_cut(OsiCuts& cuts, std::vector<int>& columns, std::vector<double>& coefficients,
-                double lower, double upper) {
-  OsiRowCut cut;
-  cut.setRow(static_cast<int>(columns.size()), columns.data(), coefficients.data());
-  cut.setLb(lower);
-  cut.setUb(upper);
-  cut.setGloballyValid(true);
-  const int before = cuts.sizeRowCuts();
-  cuts.insertIfNotDuplicate(cut);
-  return cuts.sizeRowCuts() > before;
 }
 
 void separate_connectivity(const TopFormulation& f, const double* values, double min_violation,
@@ -146,45 +134,6 @@ void separate_connectivity(const TopFormulation& f, const double* values, double
   }
 }
 
-void separate_cliques(const TopFormulation& f, const double* values, OsiCuts& cuts,
-                      CutCounters& counters) {
-  const double limit = static_cast<double>(f.uavs);
-  std::vector<int> order;
-  for (int t = 1; t <= f.num_targets(); ++t) {
-    if (values[f.y_column(t)] > kSupportEpsilon) order.push_back(t);
-  }
-  std::stable_sort(order.begin(), order.end(),
-                   [&](int a, int b) { return values[f.y_column(a)] > values[f.y_column(b)]; });
-  const auto conflicts_with_all = [&](int v, const std::vector<int>& clique) {
-    return std::all_of(clique.begin(), clique.end(), [&](int u) {
-      return f.incompatible[static_cast<std::size_t>(u)][static_cast<std::size_t>(v)] != 0;
-    });
-  };
-  std::vector<int> clique;
-  std::vector<int> columns;
-  std::vector<double> coefficients;
-  for (int seed : order) {
-    clique.assign(1, seed);
-    double weight = values[f.y_column(seed)];
-    for (int v : order) {
-      if (v != seed && conflicts_with_all(v, clique)) {
-        clique.push_back(v);
-        weight += values[f.y_column(v)];
-      }
-    }
-    if (weight <= limit + kFractionalViolation) continue;
-    // Lift with targets at zero: a larger clique gives a stronger cut elsewhere in the tree.
-    for (int t = 1; t <= f.num_targets(); ++t) {
-      if (values[f.y_column(t)] <= kSupportEpsilon && conflicts_with_all(t, clique)) clique.push_back(t);
-    }
-    std::sort(clique.begin(), clique.end());
-    columns.clear();
-    for (int t : clique) columns.push_back(f.y_column(t));
-    coefficients.assign(columns.size(), 1.0);
-    if (insert_cut(cuts, columns, coefficients, -COIN_DBL_MAX, limit)) ++counters.incompatibility;
-  }
-}
-
 void check_route_lengths(const TopFormulation& f, const Instance& instance, const double* values,
                          OsiCuts& cuts, CutCounters& counters) {
   const int end = f.end_node();
@@ -217,6 +166,58 @@ void check_route_lengths(const TopFormulation& f, const Instance& instance, cons
 }
 
 }  // namespace
+
+// Inserts the cut unless CBC already holds the same one; returns whether it was new.
+bool insert_cut(OsiCuts& cuts, std::vector<int>& columns, std::vector<double>& coefficients,
+                double lower, double upper) {
+  OsiRowCut cut;
+  cut.setRow(static_cast<int>(columns.size()), columns.data(), coefficients.data());
+  cut.setLb(lower);
+  cut.setUb(upper);
+  cut.setGloballyValid(true);
+  const int before = cuts.sizeRowCuts();
+  cuts.insertIfNotDuplicate(cut);
+  return cuts.sizeRowCuts() > before;
+}
+
+void separate_conflict_cliques(const TopFormulation& f, const double* values,
+                               const std::function<int(int)>& y_column, OsiCuts& cuts, long long& added) {
+  const double limit = static_cast<double>(f.uavs);
+  std::vector<int> order;
+  for (int t = 1; t <= f.num_targets(); ++t) {
+    if (values[y_column(t)] > kSupportEpsilon) order.push_back(t);
+  }
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return values[y_column(a)] > values[y_column(b)]; });
+  const auto conflicts_with_all = [&](int v, const std::vector<int>& clique) {
+    return std::all_of(clique.begin(), clique.end(), [&](int u) {
+      return f.incompatible[static_cast<std::size_t>(u)][static_cast<std::size_t>(v)] != 0;
+    });
+  };
+  std::vector<int> clique;
+  std::vector<int> columns;
+  std::vector<double> coefficients;
+  for (int seed : order) {
+    clique.assign(1, seed);
+    double weight = values[y_column(seed)];
+    for (int v : order) {
+      if (v != seed && conflicts_with_all(v, clique)) {
+        clique.push_back(v);
+        weight += values[y_column(v)];
+      }
+    }
+    if (weight <= limit + kFractionalViolation) continue;
+    // Lift with targets at zero: a larger clique gives a stronger cut elsewhere in the tree.
+    for (int t = 1; t <= f.num_targets(); ++t) {
+      if (values[y_column(t)] <= kSupportEpsilon && conflicts_with_all(t, clique)) clique.push_back(t);
+    }
+    std::sort(clique.begin(), clique.end());
+    columns.clear();
+    for (int t : clique) columns.push_back(y_column(t));
+    coefficients.assign(columns.size(), 1.0);
+    if (insert_cut(cuts, columns, coefficients, -COIN_DBL_MAX, limit)) ++added;
+  }
+}
 
 int separate_candidate(const TopFormulation& formulation, const Instance& instance,
                        const double* values, OsiCuts& cuts, CutCounters& counters) {
@@ -256,7 +257,9 @@ void TopCutGenerator::generateCuts(const OsiSolverInterface& solver, OsiCuts& cu
   }
   if (deadline_->expired()) return;
   if (options_.connectivity) separate_connectivity(f, values, kFractionalViolation, cuts, *counters_);
-  if (options_.incompatibility) separate_cliques(f, values, cuts, *counters_);
+  if (options_.incompatibility) {
+    separate_conflict_cliques(f, values, [&f](int t) { return f.y_column(t); }, cuts, counters_->incompatibility);
+  }
 }
 
 }  // namespace uavcover::mip

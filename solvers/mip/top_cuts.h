@@ -12,7 +12,9 @@
 // CBC does not pass every incumbent through the generator (strong branching and heuristics can
 // bypass it), so the solver also checks the final incumbent with separate_candidate() and
 // re-solves with the violated cuts added when it fails.
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include <CglCutGenerator.hpp>
 
@@ -41,6 +43,15 @@ struct CutOptions {
 // a set of feasible routes.
 int separate_candidate(const TopFormulation& formulation, const Instance& instance,
                        const double* values, OsiCuts& cuts, CutCounters& counters);
+
+// Shared with the orienteering model's generator (orienteering.h):
+// Inserts a globally valid cut unless `cuts` already holds the same one; returns whether it was new.
+bool insert_cut(OsiCuts& cuts, std::vector<int>& columns, std::vector<double>& coefficients,
+                double lower, double upper);
+// Greedy cliques of the conflict graph violated at `values` (at most m of a clique are visited),
+// lifted with targets at zero; `y_column` maps a local target to its column. Counts into `added`.
+void separate_conflict_cliques(const TopFormulation& f, const double* values,
+                               const std::function<int(int)>& y_column, OsiCuts& cuts, long long& added);
 
 class TopCutGenerator final : public CglCutGenerator {
  public:
