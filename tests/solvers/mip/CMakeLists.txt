@@ -9,3 +9,6 @@ uavcover_add_test(test_mip_ch150
   SOURCES test_mip_ch150.cpp
   DEPENDS uavcover_solvers uavcover_instances uavcover_validation
   LABELS slow)
+uavcover_add_test(test_orienteering
+  SOURCES test_orienteering.cpp
+  DEPENDS uavcover_solvers uavcover_validation)

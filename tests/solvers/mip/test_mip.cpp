@@ -68,14 +68,20 @@ TEST(Mip, MatchesOracleOnTinyRandomInstances) {
   int closed = 0;
   int weighted = 0;
   int by_routes = 0;
+  int orienteering = 0;  // one UAV on a closed tour: the orienteering model proves both phases
   for (int trial = 0; trial < 48; ++trial) {
     const Spec spec = random_spec(rng, 4 + static_cast<int>(rng.below(7)));
     closed += spec.closed ? 1 : 0;
     weighted += spec.scores[0] != 1 ? 1 : 0;
     const Instance instance = make_instance(spec);
     std::string method;
+    const bool one_route = spec.uavs == 1 && spec.closed;
+    orienteering += one_route ? 1 : 0;
     expect_matches_oracle(instance, MipParams{}, trial, &method);
     by_routes += method == "route-enumeration" || method == "route-bound" ? 1 : 0;
+    if (one_route) {
+      EXPECT_EQ(method, "branch-and-cut") << "trial " << trial;
+    }
     // Without the route bound, branch-and-cut on the arc model has to find the proof alone.
     MipParams arc_model_only;
     arc_model_only.route_bound = false;
@@ -83,8 +89,9 @@ TEST(Mip, MatchesOracleOnTinyRandomInstances) {
     EXPECT_TRUE(method == "branch-and-cut" || method == "none") << method;  // "none": nothing reachable
   }
   // By default phase 2 is proven by the distance route bound or route enumeration (branch-and-cut
-  // only when they give up).
-  EXPECT_GT(by_routes, 40);
+  // only when they give up), except where the orienteering model takes both phases.
+  EXPECT_GT(orienteering, 3);
+  EXPECT_GT(by_routes, 40 - orienteering);
   // The mix really contains both kinds of depots and of scores.
   EXPECT_GT(closed, 5);
   EXPECT_LT(closed, 43);
@@ -98,6 +105,7 @@ TEST(Mip, FormulationIsExactWithoutAnyCutsOrWarmStart) {
   bare.cbc_cuts = false;
   bare.warm_start = false;
   bare.route_bound = false;
+  bare.orienteering_model = false;  // the arc model alone (the orienteering model has its own tests)
   Rng rng(99);
   for (int trial = 0; trial < 12; ++trial) {
     expect_matches_oracle(make_instance(random_spec(rng, 5 + static_cast<int>(rng.below(5)))), bare, trial);
@@ -269,7 +277,8 @@ TEST(Mip, DetailsHoldOnlyTheDocumentedKeys) {
       "step_times_s", "stopped_in", "reachable_targets", "arcs", "conflict_pairs", "warm_start", "route_bound",
       "route_bound_below_start", "route_enumeration", "route_bound_cap", "distance_route_bound",
       "distance_bound_enumeration", "route_bound_distance_phase", "distance_enumeration", "bound", "optimal", "gap",
-      "nodes", "cuts", "separation_calls", "rejected_incumbents", "root_lp_bound", "phase", "repaired"};
+      "nodes", "cuts", "separation_calls", "rejected_incumbents", "root_lp_bound", "phase", "repaired",
+      "orienteering"};
   MipParams defaults;
   MipParams arc_model_only;
   arc_model_only.route_bound = false;
