@@ -472,7 +472,12 @@ class OrienteeringPath {
       incumbent_score_ = score_of(incumbent_.data());
     }
     score_bound_ = reachable_score_;
-    if (std::isfinite(score_.bound)) score_bound_ = std::min(score_bound_, round_score_bound(-score_.bound, granularity_));
+    if (std::isfinite(score_.bound)) {
+      score_bound_ = std::min(score_bound_, round_score_bound(-score_.bound, granularity_));
+    } else if (std::isfinite(score_.root_lp)) {
+      // Stopped before CBC had a bound: the plain LP relaxation, solved to optimality, still is one.
+      score_bound_ = std::min(score_bound_, round_score_bound(-score_.root_lp, granularity_));
+    }
     score_bound_ = std::max(score_bound_, incumbent_score_);
     score_proven_ = score_.proven || incumbent_score_ == score_bound_;
   }
