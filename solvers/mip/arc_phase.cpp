@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <utility>
 
 // CbcModel.hpp first: the other CBC headers rely on its declarations.
 #include <CbcModel.hpp>
@@ -131,46 +132,36 @@ void add_cbc_cut_generators(CbcModel& model) {
   model.addCutGenerator(&flow_cover, -1, "flow-cover");
 }
 
-PhaseOutcome run_phase(const OsiClpSolverInterface& lp, const PhaseSetup& setup) {
+PhaseOutcome run_cbc_phase(const OsiClpSolverInterface& lp, const CbcPhase& phase) {
   PhaseOutcome outcome;
   outcome.ran = true;
   const auto started = std::chrono::steady_clock::now();
 
   CbcSettings settings;
-  settings.log = setup.params->log;
+  settings.log = phase.log;
   settings.number_before_trust = 10;
-  settings.cutoff_increment = setup.cutoff_increment;
-  settings.report = setup.report;
-  CbcRun run(lp, *setup.deadline, settings);
+  settings.cutoff_increment = phase.cutoff_increment;
+  settings.report = phase.report;
+  CbcRun run(lp, *phase.deadline, settings);
   CbcModel& model = run.model();
 
-  // Solutions must pass our generator (route lengths, connectivity) before CBC accepts them.
+  // Solutions must pass the model's generator (route lengths, connectivity) before CBC accepts them.
   OsiBabSolver characteristics;
   characteristics.setSolverType(4);
   model.solver()->setAuxiliaryInfo(&characteristics);
   model.passInSolverCharacteristics(&characteristics);
-
-  CutOptions cut_options;
-  cut_options.connectivity = setup.params->connectivity_cuts;
-  cut_options.incompatibility = setup.params->incompatibility_cuts;
-  TopCutGenerator top_cuts(setup.formulation, setup.instance, cut_options, setup.deadline,
-                                setup.counters);
-  model.addCutGenerator(&top_cuts, 1, "top", true, true);
-  CbcCutGenerator* top_generator = model.cutGenerator(model.numberCutGenerators() - 1);
-  top_generator->setGlobalCuts(true);
-  top_generator->setMustCallAgain(true);
-  if (setup.params->cbc_cuts) add_cbc_cut_generators(model);
+  phase.add_generators(model);
 
   // Only cheap rounding: the warm start supplies good incumbents, and CBC's sub-MIP heuristics
   // (RINS) cost far more time than they save on these models.
   CbcRounding rounding(model);
   model.addHeuristic(&rounding);
 
-  if (setup.start != nullptr) run.set_start(*setup.start, setup.start_objective);
+  if (phase.start != nullptr) run.set_start(*phase.start, phase.start_objective);
   // CBC's bound means something only once it has solved the root LP: a root LP cut short by the
   // deadline leaves no bound at all (CBC would report its incumbent as the best possible).
   bool root_solved = false;
-  if (!setup.deadline->expired()) {
+  if (!phase.deadline->expired()) {
     // A cold root LP on a large model takes longer than any limit: it runs under the deadline.
     root_solved = run.solve_root();
     if (root_solved || model.solver()->isProvenPrimalInfeasible()) run.branch_and_bound();
@@ -214,8 +205,8 @@ PhaseOutcome stopped_before_cbc(double root_lp = std::numeric_limits<double>::qu
 
 }  // namespace
 
-PhaseOutcome solve_phase(OsiClpSolverInterface lp, const PhaseSetup& setup) {
-  if (setup.deadline->expired()) return stopped_before_cbc();
+PhaseOutcome solve_cbc_phase(OsiClpSolverInterface lp, const CbcPhase& phase) {
+  if (phase.deadline->expired()) return stopped_before_cbc();
   long long nodes = 0;
   double time_s = 0.0;
   // The plain LP relaxation, solved apart: inside CBC the incumbent's cutoff may stop it early.
@@ -223,12 +214,12 @@ PhaseOutcome solve_phase(OsiClpSolverInterface lp, const PhaseSetup& setup) {
   {
     OsiClpSolverInterface relaxation(lp);
     relaxation.messageHandler()->setLogLevel(0);
-    solve_lp_within(relaxation, *setup.deadline, [&relaxation] { relaxation.initialSolve(); });
+    solve_lp_within(relaxation, *phase.deadline, [&relaxation] { relaxation.initialSolve(); });
     if (relaxation.isProvenOptimal()) root_lp = relaxation.getObjValue();
   }
-  if (setup.deadline->expired()) return stopped_before_cbc(root_lp);
+  if (phase.deadline->expired()) return stopped_before_cbc(root_lp);
   for (int round = 0;; ++round) {
-    PhaseOutcome outcome = run_phase(lp, setup);
+    PhaseOutcome outcome = run_cbc_phase(lp, phase);
     nodes += outcome.nodes;
     time_s += outcome.time_s;
     outcome.nodes = nodes;
@@ -236,15 +227,12 @@ PhaseOutcome solve_phase(OsiClpSolverInterface lp, const PhaseSetup& setup) {
     outcome.root_lp = root_lp;
     if (outcome.best.empty()) return outcome;
     OsiCuts violated;
-    if (separate_candidate(*setup.formulation, *setup.instance, outcome.best.data(), violated,
-                                *setup.counters) == 0) {
-      return outcome;
-    }
-    ++setup.counters->rejected_incumbents;
-    if (round + 1 >= kMaxCandidateRounds || setup.deadline->expired()) {
+    if (phase.check_candidate(outcome.best.data(), violated) == 0) return outcome;
+    phase.count_rejected();
+    if (round + 1 >= kMaxCandidateRounds || phase.deadline->expired()) {
       // Give up on this phase's incumbent; the caller's start solution stays valid.
-      outcome.best = setup.start != nullptr ? *setup.start : std::vector<double>{};
-      outcome.objective = setup.start != nullptr ? setup.start_objective : outcome.objective;
+      outcome.best = phase.start != nullptr ? *phase.start : std::vector<double>{};
+      outcome.objective = phase.start != nullptr ? phase.start_objective : outcome.objective;
       outcome.proven = false;
       outcome.stopped = true;
       return outcome;
@@ -254,6 +242,32 @@ PhaseOutcome solve_phase(OsiClpSolverInterface lp, const PhaseSetup& setup) {
       lp.addRow(cut.row(), cut.lb(), cut.ub());
     }
   }
+}
+
+PhaseOutcome solve_phase(OsiClpSolverInterface lp, const PhaseSetup& setup) {
+  CbcPhase phase;
+  phase.deadline = setup.deadline;
+  phase.log = setup.params->log;
+  phase.start = setup.start;
+  phase.start_objective = setup.start_objective;
+  phase.cutoff_increment = setup.cutoff_increment;
+  phase.report = setup.report;
+  phase.add_generators = [&setup](CbcModel& model) {
+    CutOptions cut_options;
+    cut_options.connectivity = setup.params->connectivity_cuts;
+    cut_options.incompatibility = setup.params->incompatibility_cuts;
+    TopCutGenerator top_cuts(setup.formulation, setup.instance, cut_options, setup.deadline, setup.counters);
+    model.addCutGenerator(&top_cuts, 1, "top", true, true);
+    CbcCutGenerator* top_generator = model.cutGenerator(model.numberCutGenerators() - 1);
+    top_generator->setGlobalCuts(true);
+    top_generator->setMustCallAgain(true);
+    if (setup.params->cbc_cuts) add_cbc_cut_generators(model);
+  };
+  phase.check_candidate = [&setup](const double* values, OsiCuts& cuts) {
+    return separate_candidate(*setup.formulation, *setup.instance, values, cuts, *setup.counters);
+  };
+  phase.count_rejected = [&setup] { ++setup.counters->rejected_incumbents; };
+  return solve_cbc_phase(std::move(lp), phase);
 }
 
 Score score_of(const TopFormulation& f, const std::vector<double>& values) {

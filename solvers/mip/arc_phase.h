@@ -2,6 +2,7 @@
 // The arc model of docs/mip.md and one CBC phase over it (phase 1 maximises the score, phase 2
 // minimises the distance with the score fixed), with the small conversions the MIP's proof
 // pipeline (mip_solver.cpp) needs between the model's columns and scores, distances and bounds.
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -54,6 +55,25 @@ struct PhaseSetup {
 // One phase on CBC over `lp` (with its objective set), solved again with the cuts its final
 // incumbent violates until that incumbent is a set of feasible routes.
 PhaseOutcome solve_phase(OsiClpSolverInterface lp, const PhaseSetup& setup);
+
+// What one CBC phase needs whatever the model (the arc model above, the orienteering model of
+// orienteering.h): `add_generators` adds the model's cut generators to CBC's model (CBC copies
+// them), which must see every candidate solution; `check_candidate` appends the cuts a point
+// violates (0: it is feasible), and the phase is solved again with the cuts CBC's final incumbent
+// violates, at most 20 times (`count_rejected` counts each), since strong branching and heuristics
+// can bypass the generators.
+struct CbcPhase {
+  const Deadline* deadline = nullptr;
+  bool log = false;
+  const std::vector<double>* start = nullptr;  // incumbent to start from, may be null
+  double start_objective = 0.0;
+  double cutoff_increment = 0.0;  // 0: CBC's choice
+  CbcDeadlineHandler::Report report;
+  std::function<void(CbcModel&)> add_generators;
+  std::function<int(const double* values, OsiCuts& cuts)> check_candidate;
+  std::function<void()> count_rejected;
+};
+PhaseOutcome solve_cbc_phase(OsiClpSolverInterface lp, const CbcPhase& phase);
 // The phase's figures for details.phase; `objective_sign` turns CBC's minimised objective back.
 nlohmann::json phase_json(const PhaseOutcome& phase, double objective_sign);
 

@@ -18,7 +18,8 @@
 //   bound, optimal, gap, nodes, cuts {connectivity, incompatibility, infeasible_path},
 //   separation_calls, rejected_incumbents, root_lp_bound, phase {score, distance} (each ran,
 //   proven, stopped, objective, bound, nodes, time_s, root_lp, root_after_cuts; distance also
-//   skipped_for_time, method), repaired.
+//   skipped_for_time, method), repaired, and with the orienteering model (one UAV, orienteering.h)
+//   orienteering {edges} and cuts.logical.
 #include <functional>
 #include <memory>
 #include <string>

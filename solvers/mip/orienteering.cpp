@@ -1,23 +1,20 @@
 #include "solvers/mip/orienteering.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 // CbcModel.hpp first: the other CBC headers rely on its declarations.
 #include <CbcModel.hpp>
 
 #include <CbcCutGenerator.hpp>
-#include <CbcHeuristic.hpp>
 #include <CoinPackedVector.hpp>
-#include <OsiAuxInfo.hpp>
 #include <OsiCuts.hpp>
 #include <OsiRowCut.hpp>
 
 #include "solvers/lp_rows.h"
 #include "solvers/mip/top_cuts.h"
-#include "solvers/routes/cbc_run.h"
 
 namespace uavcover::mip {
 namespace {
@@ -26,8 +23,6 @@ constexpr double kIntegralTolerance = 1e-5;
 // Smallest violation worth a cut at fractional points (as for the arc model's cuts).
 constexpr double kFractionalViolation = 0.02;
 constexpr double kSupportEpsilon = 1e-6;
-// The same bound on re-solves as the arc model's (arc_phase.cpp).
-constexpr int kMaxCandidateRounds = 20;
 
 int other_end(const Edge& edge, int node) { return edge.first == node ? edge.second : edge.first; }
 
@@ -386,96 +381,26 @@ void OrienteeringCutGenerator::generateCuts(const OsiSolverInterface& solver, Os
   separate_orienteering_fractional(*model_, values, cuts, *counters_);
 }
 
-namespace {
-
-PhaseOutcome run_orienteering_phase(const OsiClpSolverInterface& lp, const OrienteeringPhaseSetup& setup) {
-  PhaseOutcome outcome;
-  outcome.ran = true;
-  const auto started = std::chrono::steady_clock::now();
-  CbcSettings settings;
-  settings.log = setup.log;
-  settings.number_before_trust = 10;
-  settings.cutoff_increment = setup.cutoff_increment;
-  settings.report = setup.report;
-  CbcRun run(lp, *setup.deadline, settings);
-  CbcModel& model = run.model();
-  // Solutions must pass the generator (one route through the base, within range).
-  OsiBabSolver characteristics;
-  characteristics.setSolverType(4);
-  model.solver()->setAuxiliaryInfo(&characteristics);
-  model.passInSolverCharacteristics(&characteristics);
-  OrienteeringCutGenerator generator(setup.model, setup.instance, setup.deadline, setup.counters);
-  model.addCutGenerator(&generator, 1, "orienteering", true, true);
-  CbcCutGenerator* added = model.cutGenerator(model.numberCutGenerators() - 1);
-  added->setGlobalCuts(true);
-  added->setMustCallAgain(true);
-  CbcRounding rounding(model);
-  model.addHeuristic(&rounding);
-  if (setup.start != nullptr) run.set_start(*setup.start, setup.start_objective);
-  bool root_solved = false;
-  if (!setup.deadline->expired()) {
-    root_solved = run.solve_root();
-    if (root_solved || model.solver()->isProvenPrimalInfeasible()) run.branch_and_bound();
-  }
-  const bool tree_lp_cut = run.tree_lp_cut();
-  outcome.stopped = run.stopped();
-  outcome.proven = model.isProvenOptimal() && !outcome.stopped;
-  if (model.bestSolution() != nullptr) {
-    outcome.best.assign(model.bestSolution(), model.bestSolution() + lp.getNumCols());
-    outcome.objective = model.getObjValue();
-  }
-  if (outcome.proven) {
-    outcome.bound = outcome.objective;
-  } else if (root_solved && !tree_lp_cut) {
-    outcome.bound = model.getBestPossibleObjValue();
-  }
-  outcome.nodes = model.getNodeCount();
-  const double after_cuts = model.rootObjectiveAfterCuts();
-  if (std::abs(after_cuts) < 1e50) outcome.root_after_cuts = after_cuts;
-  outcome.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  return outcome;
-}
-
-}  // namespace
-
 PhaseOutcome solve_orienteering_phase(OsiClpSolverInterface lp, const OrienteeringPhaseSetup& setup) {
-  PhaseOutcome stopped;
-  stopped.stopped = true;
-  if (setup.deadline->expired()) return stopped;
-  double root_lp = std::numeric_limits<double>::quiet_NaN();
-  {
-    OsiClpSolverInterface relaxation(lp);
-    relaxation.messageHandler()->setLogLevel(0);
-    solve_lp_within(relaxation, *setup.deadline, [&relaxation] { relaxation.initialSolve(); });
-    if (relaxation.isProvenOptimal()) root_lp = relaxation.getObjValue();
-  }
-  long long nodes = 0;
-  double time_s = 0.0;
-  for (int round = 0;; ++round) {
-    PhaseOutcome outcome = run_orienteering_phase(lp, setup);
-    nodes += outcome.nodes;
-    time_s += outcome.time_s;
-    outcome.nodes = nodes;
-    outcome.time_s = time_s;
-    outcome.root_lp = root_lp;
-    if (outcome.best.empty()) return outcome;
-    OsiCuts violated;
-    if (separate_orienteering_candidate(*setup.model, *setup.instance, outcome.best.data(), violated, *setup.counters) == 0) {
-      return outcome;
-    }
-    ++setup.counters->rejected_incumbents;
-    if (round + 1 >= kMaxCandidateRounds || setup.deadline->expired()) {
-      outcome.best = setup.start != nullptr ? *setup.start : std::vector<double>{};
-      outcome.objective = setup.start != nullptr ? setup.start_objective : outcome.objective;
-      outcome.proven = false;
-      outcome.stopped = true;
-      return outcome;
-    }
-    for (int k = 0; k < violated.sizeRowCuts(); ++k) {
-      const OsiRowCut& cut = violated.rowCut(k);
-      lp.addRow(cut.row(), cut.lb(), cut.ub());
-    }
-  }
+  CbcPhase phase;
+  phase.deadline = setup.deadline;
+  phase.log = setup.log;
+  phase.start = setup.start;
+  phase.start_objective = setup.start_objective;
+  phase.cutoff_increment = setup.cutoff_increment;
+  phase.report = setup.report;
+  phase.add_generators = [&setup](CbcModel& model) {
+    OrienteeringCutGenerator generator(setup.model, setup.instance, setup.deadline, setup.counters);
+    model.addCutGenerator(&generator, 1, "orienteering", true, true);
+    CbcCutGenerator* added = model.cutGenerator(model.numberCutGenerators() - 1);
+    added->setGlobalCuts(true);
+    added->setMustCallAgain(true);
+  };
+  phase.check_candidate = [&setup](const double* values, OsiCuts& cuts) {
+    return separate_orienteering_candidate(*setup.model, *setup.instance, values, cuts, *setup.counters);
+  };
+  phase.count_rejected = [&setup] { ++setup.counters->rejected_incumbents; };
+  return solve_cbc_phase(std::move(lp), phase);
 }
 
 }  // namespace uavcover::mip
