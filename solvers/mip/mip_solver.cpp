@@ -433,6 +433,38 @@ BranchAndCutReport ProofPipeline::distance_branch_and_cut() {
   return report;
 }
 
+// The keys both models write about the proof (docs/mip.md, "Details").
+struct ProofDetails {
+  Score bound = 0;
+  Score final_score = 0;
+  nlohmann::json cuts;
+  long long separation_calls = 0;
+  long long rejected_incumbents = 0;
+  const PhaseOutcome* score = nullptr;
+  const PhaseOutcome* distance = nullptr;
+  bool score_proven = false;
+  bool distance_skipped = false;
+  const char* distance_method = "branch-and-cut";
+  bool repaired = false;
+};
+
+void write_proof_details(nlohmann::json& details, const ProofDetails& proof, const SolverStats& stats) {
+  details["bound"] = proof.bound;
+  details["optimal"] = stats.optimal;
+  details["gap"] = proof.bound > 0 ? static_cast<double>(proof.bound - proof.final_score) / static_cast<double>(proof.bound) : 0.0;
+  details["nodes"] = stats.iterations;
+  details["cuts"] = proof.cuts;
+  details["separation_calls"] = proof.separation_calls;
+  details["rejected_incumbents"] = proof.rejected_incumbents;
+  details["root_lp_bound"] =
+      std::isfinite(proof.score->root_lp) ? nlohmann::json(-proof.score->root_lp) : nlohmann::json(nullptr);
+  details["phase"] = {{"score", phase_json(*proof.score, -1.0)}, {"distance", phase_json(*proof.distance, 1.0)}};
+  details["phase"]["score"]["proven"] = proof.score_proven;
+  details["phase"]["distance"]["skipped_for_time"] = proof.distance_skipped;
+  details["phase"]["distance"]["method"] = proof.distance_method;
+  if (proof.repaired) details["repaired"] = true;
+}
+
 // One UAV on a symmetric closed tour: the orienteering edge model (orienteering.h) replaces the
 // route stages and the arc model in both phases (docs/mip.md, "The orienteering model"). Its
 // length budget is exact for one route, and its LP has ~K rows where the arc model's has ~2 arcs.
@@ -522,22 +554,21 @@ class OrienteeringPath {
   void write_details(nlohmann::json& details, const SolverStats& stats, Score final_score, bool repaired) const {
     const mip::OrienteeringCounters& counters = *counters_;
     details["orienteering"] = {{"edges", model_.edges.size()}};
-    details["bound"] = score_bound_;
-    details["optimal"] = stats.optimal;
-    details["gap"] = score_bound_ > 0 ? static_cast<double>(score_bound_ - final_score) / static_cast<double>(score_bound_) : 0.0;
-    details["nodes"] = stats.iterations;
-    details["cuts"] = {{"connectivity", counters.subtour},
-                       {"incompatibility", counters.clique},
-                       {"infeasible_path", counters.infeasible_route},
-                       {"logical", counters.logical}};
-    details["separation_calls"] = counters.calls;
-    details["rejected_incumbents"] = counters.rejected_incumbents;
-    details["root_lp_bound"] = std::isfinite(score_.root_lp) ? nlohmann::json(-score_.root_lp) : nlohmann::json(nullptr);
-    details["phase"] = {{"score", phase_json(score_, -1.0)}, {"distance", phase_json(distance_, 1.0)}};
-    details["phase"]["score"]["proven"] = score_proven_;
-    details["phase"]["distance"]["skipped_for_time"] = distance_skipped_;
-    details["phase"]["distance"]["method"] = "branch-and-cut";
-    if (repaired) details["repaired"] = true;
+    ProofDetails proof;
+    proof.bound = score_bound_;
+    proof.final_score = final_score;
+    proof.cuts = {{"connectivity", counters.subtour},
+                  {"incompatibility", counters.clique},
+                  {"infeasible_path", counters.infeasible_route},
+                  {"logical", counters.logical}};
+    proof.separation_calls = counters.calls;
+    proof.rejected_incumbents = counters.rejected_incumbents;
+    proof.score = &score_;
+    proof.distance = &distance_;
+    proof.score_proven = score_proven_;
+    proof.distance_skipped = distance_skipped_;
+    proof.repaired = repaired;
+    write_proof_details(details, proof, stats);
   }
 
  private:
@@ -624,25 +655,21 @@ void write_details(nlohmann::json& details, const StageReports& reports, const P
     details[enumeration->from_distance_bound ? "distance_bound_enumeration" : "distance_enumeration"] =
         enumeration->packing.to_json();
   }
-  const PhaseOutcome& score_phase = reports.score_branch_and_cut.phase;
-  const PhaseOutcome& distance_phase =
-      state.distance_by_routes ? *state.distance_by_routes : reports.distance_branch_and_cut.phase;
-  const Score bound = state.score_bound;
-  details["bound"] = bound;
-  details["optimal"] = stats.optimal;
-  details["gap"] = bound > 0 ? static_cast<double>(bound - final_score) / static_cast<double>(bound) : 0.0;
-  details["nodes"] = stats.iterations;
-  details["cuts"] = {{"connectivity", counters.connectivity},
-                     {"incompatibility", counters.incompatibility},
-                     {"infeasible_path", counters.infeasible_path}};
-  details["separation_calls"] = counters.calls;
-  details["rejected_incumbents"] = counters.rejected_incumbents;
-  details["root_lp_bound"] = std::isfinite(score_phase.root_lp) ? nlohmann::json(-score_phase.root_lp) : nlohmann::json(nullptr);
-  details["phase"] = {{"score", phase_json(score_phase, -1.0)}, {"distance", phase_json(distance_phase, 1.0)}};
-  details["phase"]["score"]["proven"] = state.score_proven;
-  details["phase"]["distance"]["skipped_for_time"] = reports.distance_branch_and_cut.skipped_for_time;
-  details["phase"]["distance"]["method"] = state.distance_method;
-  if (repaired) details["repaired"] = true;
+  ProofDetails proof;
+  proof.bound = state.score_bound;
+  proof.final_score = final_score;
+  proof.cuts = {{"connectivity", counters.connectivity},
+                {"incompatibility", counters.incompatibility},
+                {"infeasible_path", counters.infeasible_path}};
+  proof.separation_calls = counters.calls;
+  proof.rejected_incumbents = counters.rejected_incumbents;
+  proof.score = &reports.score_branch_and_cut.phase;
+  proof.distance = state.distance_by_routes ? &*state.distance_by_routes : &reports.distance_branch_and_cut.phase;
+  proof.score_proven = state.score_proven;
+  proof.distance_skipped = reports.distance_branch_and_cut.skipped_for_time;
+  proof.distance_method = state.distance_method;
+  proof.repaired = repaired;
+  write_proof_details(details, proof, stats);
 }
 
 class MipSolver final : public Solver {
