@@ -110,15 +110,7 @@ double max_flow_from_base(const std::vector<std::vector<std::pair<int, int>>>& a
       }
     }
     if (parent[static_cast<std::size_t>(sink)] < 0 || flow >= enough) break;
-    double bottleneck = enough - flow;
-    for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
-      bottleneck = std::min(bottleneck, residual[at(parent[static_cast<std::size_t>(v)], v)]);
-    }
-    for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
-      residual[at(parent[static_cast<std::size_t>(v)], v)] -= bottleneck;
-      residual[at(v, parent[static_cast<std::size_t>(v)])] += bottleneck;
-    }
-    flow += bottleneck;
+    flow += augment_from_base(residual, parent, sink, enough - flow, at);
   }
   source_side.assign(nodes, 0);
   for (std::size_t node = 0; node < nodes; ++node) source_side[node] = parent[node] >= 0 ? 1 : 0;

@@ -44,15 +44,7 @@ double max_flow(std::vector<double>& residual, int nodes, int sink, double enoug
       }
     }
     if (parent[static_cast<std::size_t>(sink)] < 0) break;
-    double bottleneck = enough - flow;
-    for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
-      bottleneck = std::min(bottleneck, residual[at(parent[static_cast<std::size_t>(v)], v)]);
-    }
-    for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
-      residual[at(parent[static_cast<std::size_t>(v)], v)] -= bottleneck;
-      residual[at(v, parent[static_cast<std::size_t>(v)])] += bottleneck;
-    }
-    flow += bottleneck;
+    flow += augment_from_base(residual, parent, sink, enough - flow, at);
   }
   return flow;
 }

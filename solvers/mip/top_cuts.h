@@ -12,6 +12,7 @@
 // CBC does not pass every incumbent through the generator (strong branching and heuristics can
 // bypass it), so the solver also checks the final incumbent with separate_candidate() and
 // re-solves with the violated cuts added when it fails.
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -52,6 +53,22 @@ bool insert_cut(OsiCuts& cuts, std::vector<int>& columns, std::vector<double>& c
 // lifted with targets at zero; `y_column` maps a local target to its column. Counts into `added`.
 void separate_conflict_cliques(const TopFormulation& f, const double* values,
                                const std::function<int(int)>& y_column, OsiCuts& cuts, long long& added);
+
+// Pushes as much as the residual capacities allow, at most `limit`, along the path a search from
+// the base (node 0) recorded in `parent` up to `sink`; `at(from, to)` indexes `residual`. Returns
+// the amount pushed (the augmenting step of both models' max-flow separations).
+template <class At>
+double augment_from_base(std::vector<double>& residual, const std::vector<int>& parent, int sink, double limit, At at) {
+  double bottleneck = limit;
+  for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
+    bottleneck = std::min(bottleneck, residual[at(parent[static_cast<std::size_t>(v)], v)]);
+  }
+  for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
+    residual[at(parent[static_cast<std::size_t>(v)], v)] -= bottleneck;
+    residual[at(v, parent[static_cast<std::size_t>(v)])] += bottleneck;
+  }
+  return bottleneck;
+}
 
 class TopCutGenerator final : public CglCutGenerator {
  public:
