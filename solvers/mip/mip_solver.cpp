@@ -493,12 +493,21 @@ class OrienteeringPath {
 
   // Phase 1: the most score, capped by every reachable target's.
   void score_phase() {
+    // Our own root cut loop first: its bound stands even when the deadline later voids CBC's.
+    const auto started = std::chrono::steady_clock::now();
+    root_ = mip::run_root_cut_loop(lp_, model_, instance_, context_.deadline, *counters_);
+    root_time_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const bool root_proves = !incumbent_.empty() && std::isfinite(root_.bound) &&
+                             round_score_bound(-root_.bound, granularity_) <= incumbent_score_;
     mip::OrienteeringPhaseSetup setup = setup_for(false);
     if (!incumbent_.empty()) {
       setup.start = &incumbent_;
       setup.start_objective = -static_cast<double>(incumbent_score_);
     }
-    score_ = mip::solve_orienteering_phase(lp_, setup);
+    // When the root's bound already rounds down to the start, CBC has nothing left to prove.
+    if (!root_proves) score_ = mip::solve_orienteering_phase(lp_, setup);
+    // The LP CBC got holds the root's cuts: the plain relaxation is the loop's first pass.
+    if (std::isfinite(root_.plain)) score_.root_lp = root_.plain;
     if (!score_.best.empty()) {
       incumbent_ = score_.best;
       incumbent_score_ = score_of(incumbent_.data());
@@ -510,6 +519,7 @@ class OrienteeringPath {
       // Stopped before CBC had a bound: the plain LP relaxation, solved to optimality, still is one.
       score_bound_ = std::min(score_bound_, round_score_bound(-score_.root_lp, granularity_));
     }
+    if (std::isfinite(root_.bound)) score_bound_ = std::min(score_bound_, round_score_bound(-root_.bound, granularity_));
     score_bound_ = std::max(score_bound_, incumbent_score_);
     score_proven_ = score_.proven || incumbent_score_ == score_bound_;
   }
@@ -553,7 +563,11 @@ class OrienteeringPath {
 
   void write_details(nlohmann::json& details, const SolverStats& stats, Score final_score, bool repaired) const {
     const mip::OrienteeringCounters& counters = *counters_;
-    details["orienteering"] = {{"edges", model_.edges.size()}};
+    details["orienteering"] = {{"edges", model_.edges.size()},
+                               {"root_bound", std::isfinite(root_.bound) ? nlohmann::json(-root_.bound) : nlohmann::json(nullptr)},
+                               {"root_passes", root_.passes},
+                               {"root_rows", root_.rows_added},
+                               {"root_time_s", root_time_s_}};
     ProofDetails proof;
     proof.bound = score_bound_;
     proof.final_score = final_score;
@@ -618,6 +632,8 @@ class OrienteeringPath {
   Score granularity_ = 0;
   std::vector<double> incumbent_;
   Score incumbent_score_ = 0;
+  mip::RootCuts root_;
+  double root_time_s_ = 0.0;
   PhaseOutcome score_;
   PhaseOutcome distance_;
   Score score_bound_ = 0;

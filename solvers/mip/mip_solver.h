@@ -19,7 +19,7 @@
 //   separation_calls, rejected_incumbents, root_lp_bound, phase {score, distance} (each ran,
 //   proven, stopped, objective, bound, nodes, time_s, root_lp, root_after_cuts; distance also
 //   skipped_for_time, method), repaired, and with the orienteering model (one UAV, orienteering.h)
-//   orienteering {edges} and cuts.logical.
+//   orienteering {edges, root_bound, root_passes, root_rows, root_time_s} and cuts.logical.
 #include <functional>
 #include <memory>
 #include <string>

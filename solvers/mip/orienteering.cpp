@@ -373,6 +373,43 @@ void OrienteeringCutGenerator::generateCuts(const OsiSolverInterface& solver, Os
   separate_orienteering_fractional(*model_, values, cuts, *counters_);
 }
 
+RootCuts run_root_cut_loop(OsiClpSolverInterface& lp, const OrienteeringModel& model, const Instance& instance,
+                           const Deadline& deadline, OrienteeringCounters& counters) {
+  constexpr int kMaxPasses = 300;
+  constexpr int kStallPasses = 10;
+  constexpr double kStall = 1e-6;
+  RootCuts root;
+  lp.messageHandler()->setLogLevel(0);
+  std::vector<double> history;
+  for (int pass = 0; pass < kMaxPasses && !deadline.expired(); ++pass) {
+    solve_lp_within(lp, deadline, [&lp, pass] { pass == 0 ? lp.initialSolve() : lp.resolve(); });
+    if (!lp.isProvenOptimal() || deadline.expired()) break;
+    root.bound = lp.getObjValue();
+    if (pass == 0) root.plain = root.bound;
+    root.passes = pass + 1;
+    history.push_back(root.bound);
+    if (history.size() > kStallPasses && history.back() - history[history.size() - 1 - kStallPasses] < kStall) break;
+    const double* values = lp.getColSolution();
+    bool integral = true;
+    for (int column = 0; column < model.num_columns() && integral; ++column) {
+      integral = std::abs(values[column] - std::round(values[column])) <= kIntegralTolerance;
+    }
+    OsiCuts cuts;
+    if (integral) {
+      separate_orienteering_candidate(model, instance, values, cuts, counters);
+    } else {
+      separate_orienteering_fractional(model, values, cuts, counters);
+    }
+    if (cuts.sizeRowCuts() == 0) break;
+    for (int k = 0; k < cuts.sizeRowCuts(); ++k) {
+      const OsiRowCut& cut = cuts.rowCut(k);
+      lp.addRow(cut.row(), cut.lb(), cut.ub());
+    }
+    root.rows_added += cuts.sizeRowCuts();
+  }
+  return root;
+}
+
 PhaseOutcome solve_orienteering_phase(OsiClpSolverInterface lp, const OrienteeringPhaseSetup& setup) {
   CbcPhase phase;
   phase.deadline = setup.deadline;

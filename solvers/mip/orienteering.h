@@ -88,6 +88,19 @@ bool encode_orienteering_route(const OrienteeringModel& model, const std::vector
 // The route along the edges set at an integral point (local targets; empty when none leaves the base).
 std::vector<int> decode_orienteering_route(const OrienteeringModel& model, const double* values);
 
+// The root's cut loop, run before CBC: solves `lp`, adds the cuts its solution violates as rows,
+// and again, until none is violated, the LP value stalls (less than 1e-6 in 10 passes), 300 passes
+// or the deadline. Every row added is globally valid, so the last LP value solved to optimality
+// bounds the minimised objective from below (NaN when none was); CBC then starts from the rows.
+struct RootCuts {
+  double plain = std::numeric_limits<double>::quiet_NaN();  // the first pass: the plain LP relaxation
+  double bound = std::numeric_limits<double>::quiet_NaN();
+  int passes = 0;
+  int rows_added = 0;
+};
+RootCuts run_root_cut_loop(OsiClpSolverInterface& lp, const OrienteeringModel& model, const Instance& instance,
+                           const Deadline& deadline, OrienteeringCounters& counters);
+
 struct OrienteeringPhaseSetup {
   const OrienteeringModel* model = nullptr;
   const Instance* instance = nullptr;

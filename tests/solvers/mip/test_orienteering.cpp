@@ -87,7 +87,13 @@ TEST(Orienteering, MatchesTheOracleInBothPhases) {
       ASSERT_TRUE(report.ok()) << "trial " << trial << ": " << report.summary();
       const Objective expected = objective(instance, dp.solution);
       if (expected.score == 0) continue;  // nothing reachable: the model is not built
-      EXPECT_TRUE(mip.stats.details.contains("orienteering")) << "trial " << trial;
+      ASSERT_TRUE(mip.stats.details.contains("orienteering")) << "trial " << trial;
+      // The root's cut loop bounds the score: never below the optimum, never above the plain LP.
+      const nlohmann::json& root = mip.stats.details["orienteering"];
+      ASSERT_TRUE(root["root_bound"].is_number()) << "trial " << trial;
+      EXPECT_GE(root["root_bound"].get<double>() + 1e-6, static_cast<double>(expected.score)) << "trial " << trial;
+      EXPECT_LE(root["root_bound"].get<double>(), mip.stats.details["root_lp_bound"].get<double>() + 1e-6) << "trial " << trial;
+      EXPECT_GT(root["root_passes"].get<int>(), 0) << "trial " << trial;
       EXPECT_TRUE(mip.stats.optimal) << "trial " << trial;
       EXPECT_EQ(report.score, expected.score) << "trial " << trial;
       EXPECT_EQ(*mip.stats.bound, static_cast<double>(expected.score)) << "trial " << trial;
