@@ -12,7 +12,10 @@
 // CBC does not pass every incumbent through the generator (strong branching and heuristics can
 // bypass it), so the solver also checks the final incumbent with separate_candidate() and
 // re-solves with the violated cuts added when it fails.
+#include <algorithm>
+#include <functional>
 #include <memory>
+#include <vector>
 
 #include <CglCutGenerator.hpp>
 
@@ -41,6 +44,31 @@ struct CutOptions {
 // a set of feasible routes.
 int separate_candidate(const TopFormulation& formulation, const Instance& instance,
                        const double* values, OsiCuts& cuts, CutCounters& counters);
+
+// Shared with the orienteering model's generator (orienteering.h):
+// Inserts a globally valid cut unless `cuts` already holds the same one; returns whether it was new.
+bool insert_cut(OsiCuts& cuts, std::vector<int>& columns, std::vector<double>& coefficients,
+                double lower, double upper);
+// Greedy cliques of the conflict graph violated at `values` (at most m of a clique are visited),
+// lifted with targets at zero; `y_column` maps a local target to its column. Counts into `added`.
+void separate_conflict_cliques(const TopFormulation& f, const double* values,
+                               const std::function<int(int)>& y_column, OsiCuts& cuts, long long& added);
+
+// Pushes as much as the residual capacities allow, at most `limit`, along the path a search from
+// the base (node 0) recorded in `parent` up to `sink`; `at(from, to)` indexes `residual`. Returns
+// the amount pushed (the augmenting step of both models' max-flow separations).
+template <class At>
+double augment_from_base(std::vector<double>& residual, const std::vector<int>& parent, int sink, double limit, At at) {
+  double bottleneck = limit;
+  for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
+    bottleneck = std::min(bottleneck, residual[at(parent[static_cast<std::size_t>(v)], v)]);
+  }
+  for (int v = sink; v != 0; v = parent[static_cast<std::size_t>(v)]) {
+    residual[at(parent[static_cast<std::size_t>(v)], v)] -= bottleneck;
+    residual[at(v, parent[static_cast<std::size_t>(v)])] += bottleneck;
+  }
+  return bottleneck;
+}
 
 class TopCutGenerator final : public CglCutGenerator {
  public:

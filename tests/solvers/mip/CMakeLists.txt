@@ -14,3 +14,6 @@ uavcover_add_test(test_mip_memory
   SOURCES test_mip_memory.cpp
   DEPENDS uavcover_solvers uavcover_instances
   LABELS solvers)
+uavcover_add_test(test_orienteering
+  SOURCES test_orienteering.cpp
+  DEPENDS uavcover_solvers uavcover_validation)
