@@ -82,4 +82,17 @@ NeighbourLists::NeighbourLists(const Instance& instance, int per_node) {
   }
 }
 
+void nearest_among(const Instance& instance, NodeIndex node, std::span<const NodeIndex> candidates, int count,
+                   std::vector<std::pair<Distance, NodeIndex>>& scratch, std::vector<NodeIndex>& nearest) {
+  scratch.clear();
+  for (const NodeIndex target : candidates) {
+    if (target != node) scratch.emplace_back(instance.distance(node, target), target);
+  }
+  const std::size_t keep = std::min(scratch.size(), static_cast<std::size_t>(std::max(count, 0)));
+  // Pairs compare by distance, then index: the order the k-d tree lists use.
+  std::partial_sort(scratch.begin(), scratch.begin() + static_cast<std::ptrdiff_t>(keep), scratch.end());
+  nearest.clear();
+  for (std::size_t k = 0; k < keep; ++k) nearest.push_back(scratch[k].second);
+}
+
 }  // namespace uavcover

@@ -6,7 +6,11 @@
 // and of higher index). Scanning a list in order therefore finds the same target as a scan over all
 // targets would, whenever the list contains an acceptable one; a solver falls back to the full scan
 // only when it does not. Results do not depend on whether lists are used.
+//
+// nearest_among is the exact scan for the distance rules without such an index (GEO, explicit
+// matrices) and for small instances.
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "models/instance.h"
@@ -37,5 +41,11 @@ class NeighbourLists {
   std::vector<NodeIndex> targets_;   // every node's list, back to back
   std::vector<std::size_t> begin_;  // node v's list is targets_[begin_[v], begin_[v + 1])
 };
+
+// The (at most) `count` members of `candidates` nearest to `node`, ordered by (distance, node index),
+// `node` itself left out, written to `nearest` (cleared first). A partial sort over |candidates|
+// distances: exact on any distance rule. `scratch` is reused between calls.
+void nearest_among(const Instance& instance, NodeIndex node, std::span<const NodeIndex> candidates, int count,
+                   std::vector<std::pair<Distance, NodeIndex>>& scratch, std::vector<NodeIndex>& nearest);
 
 }  // namespace uavcover

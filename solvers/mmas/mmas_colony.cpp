@@ -184,7 +184,8 @@ void MmasColony::build_candidate_rows() {
   const bool indexed = NeighbourLists::applies(instance);
   std::optional<NeighbourLists> lists;
   if (indexed) lists.emplace(instance, kMmasCandidateArcs);
-  std::vector<std::pair<Distance, NodeIndex>> nearest;
+  std::vector<std::pair<Distance, NodeIndex>> scratch;
+  std::vector<NodeIndex> nearest;
   for (NodeIndex node = 1; node < instance.end_depot(); ++node) {
     if (constructible[static_cast<std::size_t>(node)]) {
       if (indexed) {
@@ -194,13 +195,8 @@ void MmasColony::build_candidate_rows() {
       } else {
         // No spatial index for this distance rule (explicit matrix, GEO): one pass over the
         // targets per node, O(n^2) distances.
-        nearest.clear();
-        for (const NodeIndex target : construction_targets_) {
-          if (target != node) nearest.emplace_back(instance.distance(node, target), target);
-        }
-        const std::size_t keep = std::min(nearest.size(), static_cast<std::size_t>(kMmasCandidateArcs));
-        std::partial_sort(nearest.begin(), nearest.begin() + static_cast<std::ptrdiff_t>(keep), nearest.end());
-        for (std::size_t k = 0; k < keep; ++k) arc_head_.push_back(nearest[k].second);
+        nearest_among(instance, node, construction_targets_, kMmasCandidateArcs, scratch, nearest);
+        arc_head_.insert(arc_head_.end(), nearest.begin(), nearest.end());
       }
     }
     row_begin_[static_cast<std::size_t>(node) + 1] = arc_head_.size();

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "solvers/mmas_ls/large_instance.h"
+#include "solvers/neighbour_lists.h"
 
 namespace uavcover::mmas_ls {
 
@@ -12,20 +13,9 @@ NeighbourLists exact_nearest_targets(const Instance& instance, int count) {
   NeighbourLists lists(static_cast<std::size_t>(instance.num_nodes()));
   std::vector<NodeIndex> targets;
   for (NodeIndex t = instance.first_target(); t <= instance.last_target(); ++t) targets.push_back(t);
+  std::vector<std::pair<Distance, NodeIndex>> scratch;
   for (NodeIndex node = 0; node < instance.num_nodes(); ++node) {
-    std::vector<NodeIndex> others;
-    for (NodeIndex t : targets) {
-      if (t != node) others.push_back(t);
-    }
-    const auto keep = std::min<std::size_t>(static_cast<std::size_t>(std::max(count, 0)), others.size());
-    std::partial_sort(others.begin(), others.begin() + static_cast<std::ptrdiff_t>(keep), others.end(),
-                      [&](NodeIndex a, NodeIndex b) {
-                        const Distance da = instance.distance(node, a);
-                        const Distance db = instance.distance(node, b);
-                        return da != db ? da < db : a < b;
-                      });
-    others.resize(keep);
-    lists[static_cast<std::size_t>(node)] = std::move(others);
+    nearest_among(instance, node, targets, count, scratch, lists[static_cast<std::size_t>(node)]);
   }
   return lists;
 }

@@ -63,6 +63,46 @@ TEST(NeighbourLists, EveryListIsAPrefixOfTheFullOrder) {
   }
 }
 
+TEST(NeighbourLists, TheExactScanAgreesWithTheTreeAndRespectsItsCandidates) {
+  const Instance instance = random_instance(300, 30, 5, rules()[1], 1, 1.0);
+  const NeighbourLists lists(instance, 10);
+  std::vector<NodeIndex> all;
+  std::vector<NodeIndex> odd;
+  for (NodeIndex t = instance.first_target(); t <= instance.last_target(); ++t) {
+    all.push_back(t);
+    if (t % 2 == 1) odd.push_back(t);
+  }
+  std::vector<std::pair<Distance, NodeIndex>> scratch;
+  std::vector<NodeIndex> nearest{42};  // not cleared by the caller: the scan must clear it
+  for (NodeIndex node = 0; node < instance.num_nodes(); ++node) {
+    nearest_among(instance, node, all, 10, scratch, nearest);
+    ASSERT_EQ(nearest.size(), 10u);
+    const auto certain = lists.of(node);
+    for (std::size_t k = 0; k < certain.size(); ++k) ASSERT_EQ(nearest[k], certain[k]) << "node " << node;
+    EXPECT_EQ(std::count(nearest.begin(), nearest.end(), node), 0);
+
+    nearest_among(instance, node, odd, 10, scratch, nearest);
+    ASSERT_EQ(nearest.size(), 10u);
+    for (std::size_t k = 0; k < nearest.size(); ++k) {
+      EXPECT_EQ(nearest[k] % 2, 1) << "node " << node;
+      if (k > 0) {
+        const Distance before = instance.distance(node, nearest[k - 1]);
+        const Distance here = instance.distance(node, nearest[k]);
+        EXPECT_TRUE(before < here || (before == here && nearest[k - 1] < nearest[k])) << "node " << node;
+      }
+    }
+    // Every odd target left out is no nearer than the last one kept.
+    const Distance last = instance.distance(node, nearest.back());
+    for (const NodeIndex t : odd) {
+      if (t != node && std::find(nearest.begin(), nearest.end(), t) == nearest.end()) {
+        EXPECT_GE(instance.distance(node, t), last) << "node " << node << " target " << t;
+      }
+    }
+  }
+  nearest_among(instance, 1, std::vector<NodeIndex>{1, 2}, 5, scratch, nearest);
+  EXPECT_EQ(nearest, std::vector<NodeIndex>{2});
+}
+
 TEST(NeighbourLists, GeoAndExplicitMatricesHaveNone) {
   DistanceRule geo;
   geo.metric = CoordinateMetric::geo;
