@@ -5,13 +5,15 @@
 
 namespace uavcover {
 
-std::vector<Distance> shortest_paths_from(const Instance& instance, NodeIndex source, bool reverse) {
+std::vector<Distance> shortest_paths_from(const Instance& instance, NodeIndex source, bool reverse,
+                                          const Deadline* deadline) {
   constexpr Distance kInfinity = std::numeric_limits<Distance>::infinity();
   const auto nodes = static_cast<std::size_t>(instance.num_nodes());
   std::vector<Distance> best(nodes, kInfinity);
   std::vector<char> done(nodes, 0);
   best[static_cast<std::size_t>(source)] = 0.0;
   for (std::size_t round = 0; round < nodes; ++round) {
+    if (deadline != nullptr && round % 64 == 0 && deadline->expired()) return {};
     std::size_t next = nodes;
     for (std::size_t v = 0; v < nodes; ++v) {
       if (!done[v] && (next == nodes || best[v] < best[next])) next = v;
@@ -28,13 +30,24 @@ std::vector<Distance> shortest_paths_from(const Instance& instance, NodeIndex so
   return best;
 }
 
-std::vector<NodeIndex> routable_targets(const Instance& instance) {
+bool keeps_triangle_inequality(const Instance& instance) {
+  if (instance.explicit_distances()) return false;
+  const DistanceRule& rule = instance.distance_rule();
+  const bool plane = rule.metric == CoordinateMetric::euclidean || rule.metric == CoordinateMetric::att;
+  return plane && (rule.rounding == DistanceRounding::none || rule.rounding == DistanceRounding::ceil);
+}
+
+namespace {
+// nullopt when `deadline` stopped the shortest paths.
+std::optional<std::vector<NodeIndex>> routable_targets_by(const Instance& instance, const Deadline* deadline) {
   std::vector<NodeIndex> direct = instance.reachable_targets();
   // Shortest paths are never longer than the direct legs: when every round trip fits, so does
-  // every shortest one.
-  if (static_cast<int>(direct.size()) == instance.num_targets()) return direct;
-  const auto from_start = shortest_paths_from(instance, Instance::start_depot(), false);
-  const auto to_end = shortest_paths_from(instance, instance.end_depot(), true);
+  // every shortest one; and where no path is shorter than its leg, they are the legs.
+  if (static_cast<int>(direct.size()) == instance.num_targets() || keeps_triangle_inequality(instance)) return direct;
+  const auto from_start = shortest_paths_from(instance, Instance::start_depot(), false, deadline);
+  if (from_start.empty()) return std::nullopt;
+  const auto to_end = shortest_paths_from(instance, instance.end_depot(), true, deadline);
+  if (to_end.empty()) return std::nullopt;
   std::vector<NodeIndex> routable;
   for (NodeIndex t = instance.first_target(); t <= instance.last_target(); ++t) {
     const auto i = static_cast<std::size_t>(t);
@@ -43,10 +56,21 @@ std::vector<NodeIndex> routable_targets(const Instance& instance) {
   return routable;
 }
 
-Score routable_score(const Instance& instance) {
+Score score_of(const Instance& instance, const std::vector<NodeIndex>& targets) {
   Score total = 0;
-  for (NodeIndex t : routable_targets(instance)) total += instance.score(t);
+  for (NodeIndex t : targets) total += instance.score(t);
   return total;
+}
+}  // namespace
+
+std::vector<NodeIndex> routable_targets(const Instance& instance) { return *routable_targets_by(instance, nullptr); }
+
+Score routable_score(const Instance& instance) { return score_of(instance, routable_targets(instance)); }
+
+std::optional<Score> routable_score(const Instance& instance, const Deadline& deadline) {
+  const auto targets = routable_targets_by(instance, &deadline);
+  if (!targets) return std::nullopt;
+  return score_of(instance, *targets);
 }
 
 int useful_fleet(const Instance& instance) {

@@ -50,6 +50,9 @@ constexpr double kWarmStartShare = 0.25;
 // Score column generation may stop once its bound is below the next score step by twice the LP
 // noise round_score_bound forgives: the bound then rounds down to the start's score, the proof.
 constexpr double kStopBelowMargin = 2.0 * kScoreBoundNoise;
+// Seconds the bound of a run cut short in preprocessing may spend on shortest paths, past the
+// deadline (`--time-limit` promises the end within a second of it).
+constexpr double kCutShortBoundGrace_s = 0.2;
 
 // Seconds spent in each step of the solve, for reports and for seeing where a time limit went.
 class StepTimes {
@@ -710,9 +713,12 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   steps.done("preprocessing");
   if (formulation.cut_short) {
     // No model to solve before the deadline: the nearest-neighbour routes, and the bound every
-    // routable target gives (valid on any matrix).
+    // routable target gives (valid on any matrix); when the shortest paths that takes do not end
+    // within kCutShortBoundGrace_s (O(n²) on a matrix that may break the triangle inequality), the
+    // score of every target, so that the run still ends on time.
     result.solution = without_empty_routes(nearest_neighbour_routes(instance));
-    result.stats.bound = static_cast<double>(routable_score(instance));
+    const Deadline grace(kCutShortBoundGrace_s);
+    result.stats.bound = static_cast<double>(routable_score(instance, grace).value_or(instance.total_score()));
     result.stats.interrupted = true;
     details["step_times_s"] = steps.json();
     details["stopped_in"] = "preprocessing";

@@ -14,8 +14,16 @@ constexpr Distance kInfinity = std::numeric_limits<Distance>::infinity();
 // instances; for other matrices they keep every depot bound a true lower bound. Empty when the
 // deadline came first (a partial pass gives upper bounds on path lengths, not lower ones).
 std::optional<DistanceMatrix> shortest_paths(const Instance& instance, const Deadline& deadline) {
-  DistanceMatrix paths = instance.dense_distances();
-  const Eigen::Index nodes = paths.rows();
+  // Filled row by row, not by Instance::dense_distances(), so that the deadline can stop it: on
+  // 10 000 nodes the 10^8 distances alone take seconds.
+  const auto nodes = static_cast<Eigen::Index>(instance.num_nodes());
+  DistanceMatrix paths(nodes, nodes);
+  for (Eigen::Index from = 0; from < nodes; ++from) {
+    if (deadline.expired()) return std::nullopt;
+    for (Eigen::Index to = 0; to < nodes; ++to) {
+      paths(from, to) = instance.distance(static_cast<NodeIndex>(from), static_cast<NodeIndex>(to));
+    }
+  }
   for (Eigen::Index via = 0; via < nodes; ++via) {
     if (deadline.expired()) return std::nullopt;
     for (Eigen::Index from = 0; from < nodes; ++from) {

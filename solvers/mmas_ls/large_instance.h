@@ -25,20 +25,7 @@ inline bool is_large_instance(const Instance& instance) {
   return instance.num_targets() > kLargeInstanceTargets && uavcover::NeighbourLists::applies(instance);
 }
 
-// The score bound (routable_score). Its shortest paths are a dense Dijkstra, O(n²) (14 % of a
-// one-iteration run on 10 000 targets, minutes on 100 000); on a large instance whose rule keeps the
-// triangle inequality (a plane metric, unrounded or rounded up) a shortest path is never shorter than
-// the direct leg, so the routable targets are the reachable ones and the bound is their score, O(n).
-inline Score score_bound(const Instance& instance) {
-  if (is_large_instance(instance)) {
-    const DistanceRounding rounding = instance.distance_rule().rounding;
-    if (rounding == DistanceRounding::none || rounding == DistanceRounding::ceil) {
-      Score total = 0;
-      for (NodeIndex t : instance.reachable_targets()) total += instance.score(t);
-      return total;
-    }
-  }
-  return routable_score(instance);
-}
+// The score bound: routable_score, O(n) on a rule that keeps the triangle inequality.
+inline Score score_bound(const Instance& instance) { return routable_score(instance); }
 
 }  // namespace uavcover::mmas_ls
