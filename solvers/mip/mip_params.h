@@ -25,6 +25,9 @@ struct MipParams {
   // One UAV on a symmetric closed tour: solve both phases on the orienteering edge model
   // (orienteering.h) instead of the route stages and the arc model.
   bool orienteering_model = true;
+  // m >= 2 UAVs on a symmetric closed tour: the scaled one-route edge LP (fleet_edge_bound.h) caps
+  // the score after column generation.
+  bool fleet_edge_bound = true;
   bool distance_phase = true;  // second phase: minimise distance with the optimal score fixed
   bool warm_start = true;      // start from the best of NN and `warm_start_solver`
   // The heuristic whose solution seeds CBC besides NN: "mmas-ls" (default: on subsampled ch150 it
@@ -65,6 +68,9 @@ struct MipParams {
         param::declare("orienteering_model", &P::orienteering_model)
             .with_flag("--no-orienteering-model")
             .with_help("no orienteering edge model for one UAV (route stages and arc model instead)"),
+        param::declare("fleet_edge_bound", &P::fleet_edge_bound)
+            .with_flag("--no-fleet-edge-bound")
+            .with_help("no scaled one-route edge LP bound for m >= 2 on symmetric closed tours"),
         param::declare("cbc_cuts", &P::cbc_cuts).with_flag("--cbc-cuts").with_help("also run CBC's own cut generators"),
         param::declare("warm_start_solver", &P::warm_start_solver)
             .with_flag("--warm-start-solver")

@@ -16,6 +16,7 @@
 #include <OsiClpSolverInterface.hpp>
 
 #include "solvers/mip/arc_phase.h"
+#include "solvers/mip/fleet_edge_bound.h"
 #include "solvers/mip/mip_memory.h"
 #include "solvers/mip/orienteering.h"
 #include "solvers/mip/route_bound.h"
@@ -98,6 +99,12 @@ struct ScoreColumnGenerationReport {
   bool below_start = false;  // it rounded below a feasible score: an LP accident, never a proof
 };
 
+struct FleetEdgeBoundReport {
+  mip::FleetEdgeBound bound;
+  Score cap_before = 0;  // the score cap it started from
+  bool below_start = false;  // it rounded below a feasible score: an LP accident, never a proof
+};
+
 struct ScoreEnumerationReport {
   mip::RoutePacking packing;
   std::optional<Objective> better_start;  // it found a solution one score step above the start
@@ -125,6 +132,7 @@ struct BranchAndCutReport {
 struct StageReports {
   std::optional<WarmStartReport> warm_start;
   std::optional<ScoreColumnGenerationReport> score_column_generation;
+  std::optional<FleetEdgeBoundReport> fleet_edge_bound;
   std::optional<ScoreEnumerationReport> score_enumeration;
   BranchAndCutReport score_branch_and_cut;
   std::optional<DistanceColumnGenerationReport> distance_column_generation;
@@ -151,6 +159,9 @@ class ProofPipeline {
   // The route bound caps the score before branch-and-cut starts; it proves the start optimal when
   // it rounds down to its score.
   std::optional<ScoreColumnGenerationReport> score_column_generation(const std::optional<WarmStartReport>& warm);
+  // m >= 2 on a symmetric closed tour: the scaled one-route edge LP caps the score (and the
+  // Lagrangian form at column generation's last duals), unless the cap already meets the start.
+  std::optional<FleetEdgeBoundReport> fleet_edge_bound();
   // Is there a solution one score step better than the start? Only routes the duals price high
   // enough can be part of it.
   std::optional<ScoreEnumerationReport> score_enumeration();
@@ -234,6 +245,27 @@ std::optional<ScoreColumnGenerationReport> ProofPipeline::score_column_generatio
   if (std::isfinite(report.bound.bound)) {
     const Score start_score = have_start ? state_.incumbent_score : 0;
     const Score rounded = round_score_bound(report.bound.bound, granularity_);
+    report.below_start = rounded < start_score;
+    state_.score_cap = std::min(state_.score_cap, std::max(start_score, rounded));
+  }
+  return report;
+}
+
+std::optional<FleetEdgeBoundReport> ProofPipeline::fleet_edge_bound() {
+  const bool have_start = !state_.incumbent.empty();
+  const Score start_score = have_start ? state_.incumbent_score : 0;
+  if (!params_.fleet_edge_bound || f_.uavs < 2 || state_.score_cap <= start_score || context_.deadline.expired() ||
+      !mip::symmetric_closed_tours(f_, instance_)) {
+    return std::nullopt;
+  }
+  FleetEdgeBoundReport report;
+  report.cap_before = state_.score_cap;
+  const std::vector<double> no_duals;
+  report.bound = mip::compute_fleet_edge_bound(f_, instance_, state_.route_bound ? state_.route_bound->last_duals : no_duals,
+                                               stage_deadline());
+  const double best = std::min(report.bound.bound, report.bound.lagrangian);
+  if (std::isfinite(best)) {
+    const Score rounded = round_score_bound(best, granularity_);
     report.below_start = rounded < start_score;
     state_.score_cap = std::min(state_.score_cap, std::max(start_score, rounded));
   }
@@ -327,6 +359,10 @@ BranchAndCutReport ProofPipeline::score_branch_and_cut() {
   state_.score_bound = state_.score_cap;
   if (std::isfinite(phase.bound)) {
     state_.score_bound = std::min(state_.score_cap, round_score_bound(-phase.bound, granularity_));
+  } else if (std::isfinite(phase.root_lp)) {
+    // CBC left no bound (the deadline voided it, or came before its root): the plain LP
+    // relaxation, solved to optimality before CBC, still bounds the score.
+    state_.score_bound = std::min(state_.score_cap, round_score_bound(-phase.root_lp, granularity_));
   }
   state_.score_bound = std::max(state_.score_bound, state_.incumbent_score);
   state_.score_proven = phase.proven || state_.incumbent_score == state_.score_bound;
@@ -655,6 +691,13 @@ void write_details(nlohmann::json& details, const StageReports& reports, const P
     // Tests watch this flag.
     if (reports.score_column_generation->below_start) details["route_bound_below_start"] = true;
   }
+  if (reports.fleet_edge_bound) {
+    const FleetEdgeBoundReport& edge = *reports.fleet_edge_bound;
+    details["fleet_edge_bound"] = edge.bound.to_json();
+    details["fleet_edge_bound"]["cap_before"] = edge.cap_before;
+    // Tests watch this flag.
+    if (edge.below_start) details["fleet_edge_bound_below_start"] = true;
+  }
   if (reports.score_enumeration) {
     details["route_enumeration"] = reports.score_enumeration->packing.to_json();
     if (const auto& better = reports.score_enumeration->better_start) {
@@ -775,6 +818,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
     return result;
   }
   reports.score_column_generation = pipeline.score_column_generation(reports.warm_start);
+  reports.fleet_edge_bound = pipeline.fleet_edge_bound();
   reports.score_enumeration = pipeline.score_enumeration();
   steps.done("warm_start_and_route_bound");
   pipeline.build_arc_model();

@@ -3,8 +3,8 @@
 // with depot distances, strengthened by connectivity and incompatibility cuts, warm-started from
 // the best of NN and a heuristic, and capped by a column-generation bound over routes
 // (route_bound.h), which alone proves the score when the warm start meets it. The solve is a
-// pipeline of named stages over one proof state (warm start, score column generation, score
-// enumeration, score branch-and-cut, then distance column generation, distance enumeration and
+// pipeline of named stages over one proof state (warm start, score column generation, the fleet
+// edge bound (m >= 2, symmetric closed tours: fleet_edge_bound.h), score enumeration, score branch-and-cut, then distance column generation, distance enumeration and
 // distance branch-and-cut), each returning a report; phase 2 (the distance stages, when the score
 // is proven and time remains) minimises the total distance with the score fixed.
 //
@@ -13,7 +13,9 @@
 //   step_times_s {preprocessing, warm_start_and_route_bound, lp_build, score_phase, distance_phase},
 //   stopped_in (only when the deadline stopped preprocessing), reachable_targets, arcs,
 //   conflict_pairs, warm_start {source, score, distance}, route_bound {...},
-//   route_bound_below_start, route_enumeration {...}, route_bound_cap, distance_route_bound {...},
+//   route_bound_below_start, fleet_edge_bound {method, bound, plain, passes, rows, time_s,
+//   lagrangian, lagrangian_route_bound, lagrangian_passes, lagrangian_time_s, cap_before},
+//   fleet_edge_bound_below_start, route_enumeration {...}, route_bound_cap, distance_route_bound {...},
 //   distance_bound_enumeration {...}, route_bound_distance_phase {...}, distance_enumeration {...},
 //   bound, optimal, gap, nodes, cuts {connectivity, incompatibility, infeasible_path},
 //   separation_calls, rejected_incumbents, root_lp_bound, phase {score, distance} (each ran,

@@ -13,6 +13,7 @@
 #include "models/instance.h"
 #include "models/random.h"
 #include "solvers/exact_dp/exact_dp_solver.h"
+#include "solvers/mip/fleet_edge_bound.h"
 #include "solvers/mip/mip_solver.h"
 #include "solvers/mip/orienteering.h"
 #include "solvers/mip/top_formulation.h"
@@ -262,6 +263,98 @@ TEST(Orienteering, AppliesOnlyToOneUavOnASymmetricClosedTour) {
   EXPECT_TRUE(edges.stats.details.contains("orienteering"));
   EXPECT_EQ(objective(plain, arc.solution).score, objective(plain, edges.solution).score);
   EXPECT_NEAR(objective(plain, arc.solution).distance, objective(plain, edges.solution).distance, 1e-6);
+}
+
+// --- The fleet edge bound (m >= 2): the one-route edge LP, scaled and in Lagrangian form ---------
+
+Instance with_fleet(const Instance& instance, int uavs) {
+  InstanceBuilder builder;
+  builder.name(instance.name());
+  for (NodeIndex v = 0; v < instance.num_nodes(); ++v) builder.add_node(static_cast<SourceId>(v), instance.score(v));
+  return builder.distances(instance.dense_distances()).closed_tours(true).fleet(uavs, instance.flight_range()).build();
+}
+
+TEST(FleetEdgeBound, NeverBelowTheOptimumWithSeveralUavs) {
+  // Euclidean and stretched symmetric matrices (the latter break the triangle inequality), 2-4
+  // UAVs: the scaled LP's bound and the Lagrangian bound at random duals are never below the
+  // oracle's optimum; the whole MIP with the stage on (and the route bound off, so that the stage
+  // runs) still equals the oracle.
+  Rng rng(1719);
+  int below_plain = 0;
+  int ran = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int uavs = 2 + static_cast<int>(rng.below(3));
+    const Instance instance = with_fleet(draw_instance(rng, trial, 4 + static_cast<int>(rng.below(8))), uavs);
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    if (f.num_targets() == 0) continue;  // nothing reachable: no model to bound
+    ASSERT_TRUE(mip::symmetric_closed_tours(f, instance)) << "trial " << trial;
+    const Score optimum = objective(instance, run(make_exact_dp_solver({}), instance).solution).score;
+    std::vector<double> duals(static_cast<std::size_t>(f.end_node()) + 1, 0.0);
+    for (int t = 1; t <= f.num_targets(); ++t) {
+      duals[static_cast<std::size_t>(t)] = rng.uniform() * 1.2 * static_cast<double>(f.score[static_cast<std::size_t>(t)]);
+    }
+    const mip::FleetEdgeBound edge = mip::compute_fleet_edge_bound(f, instance, duals, Deadline());
+    ASSERT_TRUE(std::isfinite(edge.bound)) << "trial " << trial;
+    ASSERT_TRUE(std::isfinite(edge.lagrangian)) << "trial " << trial;
+    EXPECT_GE(edge.bound, static_cast<double>(optimum) - 1e-6) << "trial " << trial;
+    EXPECT_GE(edge.lagrangian, static_cast<double>(optimum) - 1e-6) << "trial " << trial;
+    EXPECT_LE(edge.bound, edge.plain + 1e-6) << "trial " << trial;
+    if (edge.bound < edge.plain - 1e-3) ++below_plain;
+    MipParams params;
+    params.route_bound = false;
+    const SolveResult mip = run(make_mip_solver(params, mip_warm_start(params)), instance);
+    ASSERT_TRUE(validate_solution(instance, claim(mip.solution)).ok()) << "trial " << trial;
+    EXPECT_TRUE(mip.stats.optimal) << "trial " << trial;
+    EXPECT_EQ(objective(instance, mip.solution).score, optimum) << "trial " << trial;
+    EXPECT_FALSE(mip.stats.details.contains("fleet_edge_bound_below_start")) << "trial " << trial;
+    if (mip.stats.details.contains("fleet_edge_bound")) {
+      ++ran;
+      EXPECT_GE(mip.stats.details["fleet_edge_bound"]["bound"].get<double>(), static_cast<double>(optimum) - 1e-6);
+    }
+  }
+  EXPECT_GT(below_plain, 5);  // the cuts do tighten it
+  EXPECT_GT(ran, 5);
+}
+
+TEST(FleetEdgeBound, RouteProfitUpperBoundHoldsForEveryRoute) {
+  // Prizes of both signs (as p − π has): the LP bound is at least the best route's prize by brute
+  // force, on Euclidean and stretched matrices.
+  Rng rng(1720);
+  for (int trial = 0; trial < 40; ++trial) {
+    const Instance instance = draw_instance(rng, trial, 3 + static_cast<int>(rng.below(5)));
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    std::vector<double> prize(static_cast<std::size_t>(f.end_node()) + 1, 0.0);
+    for (int t = 1; t <= f.num_targets(); ++t) prize[static_cast<std::size_t>(t)] = 3.0 * rng.uniform() - 1.5;
+    double best = 0.0;
+    for (const auto& route : feasible_routes(f, instance)) {
+      double total = 0.0;
+      for (int t : route) total += prize[static_cast<std::size_t>(t)];
+      best = std::max(best, total);
+    }
+    const double upper = mip::route_profit_upper_bound(f, instance, prize, Deadline());
+    EXPECT_GE(upper, best - 1e-7) << "trial " << trial;
+  }
+}
+
+TEST(FleetEdgeBound, HeuristicsStayBelowIt) {
+  // 40 targets, 2 and 3 UAVs: no heuristic scores above the bound.
+  Rng rng(2025);
+  TinySpec spec = testing::random_layout(rng, 40, [&rng] { return static_cast<Score>(1 + rng.below(5)); });
+  spec.closed = true;
+  spec.end = spec.start = {5.0, 5.0};
+  spec.range = 12.0;
+  for (const int uavs : {2, 3}) {
+    spec.uavs = uavs;
+    const Instance instance = testing::make_instance(spec);
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    const mip::FleetEdgeBound edge = mip::compute_fleet_edge_bound(f, instance, {}, Deadline());
+    ASSERT_TRUE(std::isfinite(edge.bound));
+    for (const char* name : {"nn", "mmas", "mmas-ls"}) {
+      SolverOptions options;
+      const SolveResult heuristic = run(make_solver(name, options), instance);
+      EXPECT_LE(static_cast<double>(objective(instance, heuristic.solution).score), edge.bound + 1e-6) << name << " m=" << uavs;
+    }
+  }
 }
 
 }  // namespace
