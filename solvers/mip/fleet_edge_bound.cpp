@@ -152,17 +152,16 @@ bool symmetric_closed_tours(const TopFormulation& f, const Instance& instance) {
 
 nlohmann::json FleetEdgeBound::to_json() const {
   const auto finite = [](double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); };
-  return {{"method", "scaled-edge-lp"},
-          {"bound", finite(bound)},
-          {"plain", finite(plain)},
-          {"passes", passes},
-          {"rows", rows},
-          {"budget_cuts", budget_cuts},
-          {"time_s", time_s},
-          {"lagrangian", finite(lagrangian)},
-          {"lagrangian_route_bound", finite(lagrangian_route_bound)},
-          {"lagrangian_passes", lagrangian_passes},
-          {"lagrangian_time_s", lagrangian_time_s}};
+  nlohmann::json json = {{"method", "scaled-edge-lp"}, {"bound", finite(bound)}, {"plain", finite(plain)},
+                         {"passes", passes},           {"rows", rows},           {"budget_cuts", budget_cuts},
+                         {"time_s", time_s}};
+  if (lagrangian_passes > 0) {
+    json["lagrangian"] = finite(lagrangian);
+    json["lagrangian_route_bound"] = finite(lagrangian_route_bound);
+    json["lagrangian_passes"] = lagrangian_passes;
+    json["lagrangian_time_s"] = lagrangian_time_s;
+  }
+  return json;
 }
 
 FleetEdgeBound compute_fleet_edge_bound(const TopFormulation& f, const Instance& instance,

@@ -26,8 +26,9 @@ struct MipParams {
   // (orienteering.h) instead of the route stages and the arc model.
   bool orienteering_model = true;
   // m >= 2 UAVs on a symmetric closed tour: the scaled one-route edge LP (fleet_edge_bound.h) caps
-  // the score after column generation.
-  bool fleet_edge_bound = true;
+  // the score after column generation. Off by default: valid and fast (2-4 s on full ch150), but
+  // never tighter there than the arc model's plain LP, which now bounds every run (docs/mip.md).
+  bool fleet_edge_bound = false;
   bool distance_phase = true;  // second phase: minimise distance with the optimal score fixed
   bool warm_start = true;      // start from the best of NN and `warm_start_solver`
   // The heuristic whose solution seeds CBC besides NN: "mmas-ls" (default: on subsampled ch150 it
@@ -69,8 +70,8 @@ struct MipParams {
             .with_flag("--no-orienteering-model")
             .with_help("no orienteering edge model for one UAV (route stages and arc model instead)"),
         param::declare("fleet_edge_bound", &P::fleet_edge_bound)
-            .with_flag("--no-fleet-edge-bound")
-            .with_help("no scaled one-route edge LP bound for m >= 2 on symmetric closed tours"),
+            .with_flag("--fleet-edge-bound")
+            .with_help("also the scaled one-route edge LP bound (m >= 2, symmetric closed tours)"),
         param::declare("cbc_cuts", &P::cbc_cuts).with_flag("--cbc-cuts").with_help("also run CBC's own cut generators"),
         param::declare("warm_start_solver", &P::warm_start_solver)
             .with_flag("--warm-start-solver")

@@ -260,10 +260,10 @@ std::optional<FleetEdgeBoundReport> ProofPipeline::fleet_edge_bound() {
   }
   FleetEdgeBoundReport report;
   report.cap_before = state_.score_cap;
-  const std::vector<double> no_duals;
-  report.bound = mip::compute_fleet_edge_bound(f_, instance_, state_.route_bound ? state_.route_bound->last_duals : no_duals,
-                                               stage_deadline());
-  const double best = std::min(report.bound.bound, report.bound.lagrangian);
+  // Without duals: the Lagrangian form at column generation's last duals is never below the scaled
+  // LP (LP duality) and was far above it on ch150 (docs/mip.md), so it is not evaluated here.
+  report.bound = mip::compute_fleet_edge_bound(f_, instance_, {}, stage_deadline());
+  const double best = report.bound.bound;
   if (std::isfinite(best)) {
     const Score rounded = round_score_bound(best, granularity_);
     report.below_start = rounded < start_score;

@@ -614,7 +614,6 @@ typename Policy::Bound generate_columns(const TopFormulation& f, const std::vect
       dual_total += duals[static_cast<std::size_t>(t)];
     }
     const double mu = master.fleet_dual();
-    result.last_duals = duals;
     // A quick heuristic round first; the exact one only when it finds nothing.
     Pricing pricing;
     if (options.heuristic_labels_per_node > 0) {

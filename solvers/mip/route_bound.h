@@ -70,9 +70,6 @@ struct ColumnGeneration {
   std::vector<double> target_duals;
   double fleet_dual = 0.0;
   double score_dual = 0.0;
-  // The duals π of the last master LP solved (per local node, 0 at the depots; empty when none
-  // was), feasible or not for the full route LP: the fleet edge bound evaluates them.
-  std::vector<double> last_duals;
 };
 
 // The score bound (compute_score_bound): every route r has p(r) − π(r) − μ <= 0 and

@@ -277,8 +277,8 @@ Instance with_fleet(const Instance& instance, int uavs) {
 TEST(FleetEdgeBound, NeverBelowTheOptimumWithSeveralUavs) {
   // Euclidean and stretched symmetric matrices (the latter break the triangle inequality), 2-4
   // UAVs: the scaled LP's bound and the Lagrangian bound at random duals are never below the
-  // oracle's optimum; the whole MIP with the stage on (and the route bound off, so that the stage
-  // runs) still equals the oracle.
+  // oracle's optimum; the whole MIP with the stage switched on (and the route bound off, so that
+  // the stage runs) still equals the oracle.
   Rng rng(1719);
   int below_plain = 0;
   int ran = 0;
@@ -302,6 +302,7 @@ TEST(FleetEdgeBound, NeverBelowTheOptimumWithSeveralUavs) {
     if (edge.bound < edge.plain - 1e-3) ++below_plain;
     MipParams params;
     params.route_bound = false;
+    params.fleet_edge_bound = true;
     const SolveResult mip = run(make_mip_solver(params, mip_warm_start(params)), instance);
     ASSERT_TRUE(validate_solution(instance, claim(mip.solution)).ok()) << "trial " << trial;
     EXPECT_TRUE(mip.stats.optimal) << "trial " << trial;
