@@ -11,7 +11,10 @@
 //     min_π Σ π_i + m · max_{Q} (p − π)·y  =  m · max { p·y : (x, y) ∈ Q, y_i <= 1/m },
 // one LP (the "scaled" edge LP): a solution's routes r_1..r_k (k <= m, disjoint) give the point
 // (1/m) Σ χ(r_k) of Q, with y <= 1/m, worth score/m. The scaled LP is computed directly (with the
-// cut loop run at its own points) and the Lagrangian form at the duals column generation left.
+// cut loop run at its own points), and the Lagrangian form at duals when given. Scaled by m, the
+// LP is the aggregated two-index model of m routes, so it is never tighter than the arc model's LP
+// (full ch150: 115.4 against 109-115 for m = 3); the pipeline runs it only on request
+// (MipParams::fleet_edge_bound).
 #include <limits>
 #include <vector>
 
