@@ -29,6 +29,10 @@ struct MmasLsParams {
   int pool_nodes = 50;          // CBC node limit per recombination
   int pool_columns = 1500;      // routes CBC sees per recombination, best-ranked first; 0 = the whole pool
   double pool_backoff = 1.0;    // each fruitless recombination multiplies the wait before the next
+  // Path relinking between the best plan and an elite set of diverse good plans, at the same
+  // stalls as the recombination; 0 = off.
+  int elite_size = 6;
+  double elite_distance = 0.1;  // least plan_distance between two elite plans
 
   static constexpr param::SetInfo kParameterSet{"mmas-ls", "mmas-ls (docs/mmas-ls.md)", param::Naming::key};
   static auto parameters() {
@@ -108,6 +112,16 @@ struct MmasLsParams {
             .with_flag("--pool-backoff")
             .with_help("factor on the wait before the next recombination after one that gains nothing")
             .at_least(1.0),
+        param::declare("elite_size", &P::elite_size)
+            .with_flag("--elite-size")
+            .with_help("plans in the elite set that path relinking walks between")
+            .at_least(0)
+            .zero_meaning("no path relinking"),
+        param::declare("elite_distance", &P::elite_distance)
+            .with_flag("--elite-distance")
+            .with_help("least share of legs two elite plans must differ in")
+            .at_least(0.0)
+            .at_most(1.0),
     };
   }
 

@@ -10,6 +10,7 @@
 #include "solvers/mmas_ls/colony.h"
 #include "solvers/mmas_ls/large_instance.h"
 #include "solvers/mmas_ls/local_search.h"
+#include "solvers/mmas_ls/path_relinking.h"
 #include "solvers/mmas_ls/route_pool.h"
 #include "solvers/mmas_ls/ruin_recreate.h"
 #include "solvers/routes/plan.h"
@@ -19,7 +20,10 @@
 
 namespace uavcover {
 
-int default_stall_iterations(int reachable_targets) { return std::max(300, 6 * reachable_targets); }
+// #16: 5 n (was 6 n). The restart scale keeps the 6 n it was tuned with, so up to the stop a run
+// takes the same path as with the old limit.
+int default_stall_iterations(int reachable_targets) { return std::max(300, 5 * reachable_targets); }
+int default_restart_iterations(int reachable_targets) { return std::max(25, std::max(300, 6 * reachable_targets) / 4); }
 
 namespace {
 
@@ -96,7 +100,9 @@ class MmasLsSolver final : public Solver {
                                 ? params_.stall_iterations
                                 : default_stall_iterations(static_cast<int>(reachable.size()));
     const int restart_limit =
-        params_.restart_after > 0 ? params_.restart_after : std::max(25, stall_limit / 4);
+        params_.restart_after > 0   ? params_.restart_after
+        : params_.stall_iterations > 0 ? std::max(25, stall_limit / 4)
+                                       : default_restart_iterations(static_cast<int>(reachable.size()));
 
     colony.reset(best.score());
     long long iteration = 0;
@@ -113,6 +119,11 @@ class MmasLsSolver final : public Solver {
     std::vector<long long> chain_stall(chains.size(), 0);
     mmas_ls::RoutePool pool(static_cast<std::size_t>(params_.pool_capacity));
     pool.add(best);
+    mmas_ls::EliteSet elite(static_cast<std::size_t>(std::max(params_.elite_size, 1)), params_.elite_distance);
+    const bool relinking = params_.elite_size > 0 && !large;
+    if (relinking) elite.offer(best);
+    int relinks = 0;
+    int relink_gains = 0;
     int recombinations = 0;
     int recombination_gains = 0;
     double recombination_time = 0.0;
@@ -167,6 +178,7 @@ class MmasLsSolver final : public Solver {
         if (is_better(candidate.objective(), chain_best[c].objective())) {
           chain_best[c] = candidate;
           chain_stall[c] = 0;
+          if (relinking) elite.offer(candidate);
         } else {
           ++chain_stall[c];
         }
@@ -189,6 +201,7 @@ class MmasLsSolver final : public Solver {
       if (pool_interval > 0) {
         for (const Plan& plan : found) pool.add(plan);
       }
+      if (relinking) elite.offer(winner);
       ++since_improvement;
       ++since_restart_improvement;
       if (is_better(winner.objective(), best.objective())) {
@@ -233,6 +246,34 @@ class MmasLsSolver final : public Solver {
           }
           if (since_improvement > 0) recombination_wait *= params_.pool_backoff;
         }
+        // Path relinking between the best plan and each elite plan, both ways (sequential, no
+        // random draws: the same for any thread count).
+        if (relinking && since_improvement > 0) {
+          const Plan start = best;
+          for (const Plan& other : elite.plans()) {
+            if (context.deadline.expired()) break;
+            for (int direction = 0; direction < 2; ++direction) {
+              std::optional<Plan> walked =
+                  direction == 0 ? mmas_ls::relink(start, other, local_search) : mmas_ls::relink(other, start, local_search);
+              if (!walked) continue;
+              ++relinks;
+              if (pool_interval > 0) pool.add(*walked);
+              if (is_better(walked->objective(), best.objective())) best = std::move(*walked);
+            }
+          }
+          if (is_better(best.objective(), start.objective())) {
+            since_improvement = 0;
+            best_iteration = iteration;
+            found_best();
+            ++relink_gains;
+            elite.offer(best);
+            if (!chains.empty()) {
+              chains[0] = best;
+              chain_best[0] = best;
+              chain_stall[0] = 0;
+            }
+          }
+        }
         next_recombination = since_improvement == 0 ? params_.pool_interval
                                                     : static_cast<double>(since_improvement) + recombination_wait;
         if (since_improvement == 0) recombination_wait = params_.pool_interval;
@@ -275,6 +316,8 @@ class MmasLsSolver final : public Solver {
                             {"recombination_gains", recombination_gains},
                             {"pool_routes", pool.size()},
                             {"recombination_time_s", recombination_time},
+                            {"relinks", relinks},
+                            {"relink_gains", relink_gains},
                             {"best_found_s", best_found_s},
                             {"best_found_cpu_s", best_found_cpu_s},
                             {"reachable_targets", reachable.size()},

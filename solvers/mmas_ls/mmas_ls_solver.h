@@ -14,5 +14,8 @@ std::unique_ptr<Solver> make_mmas_ls_solver(const MmasLsParams& params);
 // The stall limit used when params.stall_iterations is 0, for an instance with this many
 // reachable targets.
 int default_stall_iterations(int reachable_targets);
+// The restart limit (pheromone reset, chain restart) used when restart_after and
+// stall_iterations are both 0.
+int default_restart_iterations(int reachable_targets);
 
 }  // namespace uavcover
