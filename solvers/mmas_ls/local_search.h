@@ -77,7 +77,7 @@ class LocalSearch {
   bool drop_and_fill_sweep(Plan& plan) const;
   bool insert_and_shorten_sweep(Plan& plan) const;
 
-  NeighbourLists neighbours_;
+  NearestTargetLists neighbours_;
   bool screen_unrouted_;  // large instance (large_instance.h): screen the unrouted targets
   const Deadline* deadline_;
   RouteShortening route_shortening_;

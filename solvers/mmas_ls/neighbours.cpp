@@ -9,8 +9,8 @@ namespace uavcover::mmas_ls {
 
 namespace {
 // Every node's `count` nearest targets by a sort of all targets: O(n² log n), exact on any matrix.
-NeighbourLists exact_nearest_targets(const Instance& instance, int count) {
-  NeighbourLists lists(static_cast<std::size_t>(instance.num_nodes()));
+NearestTargetLists exact_nearest_targets(const Instance& instance, int count) {
+  NearestTargetLists lists(static_cast<std::size_t>(instance.num_nodes()));
   std::vector<NodeIndex> targets;
   for (NodeIndex t = instance.first_target(); t <= instance.last_target(); ++t) targets.push_back(t);
   std::vector<std::pair<Distance, NodeIndex>> scratch;
@@ -21,11 +21,11 @@ NeighbourLists exact_nearest_targets(const Instance& instance, int count) {
 }
 }  // namespace
 
-NeighbourLists nearest_targets(const Instance& instance, int count) {
+NearestTargetLists nearest_targets(const Instance& instance, int count) {
   if (!is_large_instance(instance)) return exact_nearest_targets(instance, count);
   // The k-d tree's certain prefixes: the exact lists' first entries, sometimes fewer of them.
   const uavcover::NeighbourLists tree_lists(instance, count);
-  NeighbourLists lists(static_cast<std::size_t>(instance.num_nodes()));
+  NearestTargetLists lists(static_cast<std::size_t>(instance.num_nodes()));
   for (NodeIndex node = 0; node < instance.num_nodes(); ++node) {
     const auto list = tree_lists.of(node);
     lists[static_cast<std::size_t>(node)].assign(list.begin(), list.end());

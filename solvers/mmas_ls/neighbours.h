@@ -11,8 +11,8 @@ namespace uavcover::mmas_ls {
 // neighbourhoods. Exact (`count` each) by a full sort up to kLargeInstanceTargets targets; above it
 // the k-d tree's certain prefixes (solvers/neighbour_lists.h): the exact list's first entries, up to
 // `count` of them, O(n log n) in all.
-using NeighbourLists = std::vector<std::vector<NodeIndex>>;
-NeighbourLists nearest_targets(const Instance& instance, int count);
+using NearestTargetLists = std::vector<std::vector<NodeIndex>>;
+NearestTargetLists nearest_targets(const Instance& instance, int count);
 // True when d(i, j) == d(j, i) for all nodes: reversing a segment then keeps its inner length.
 // Plane rules (Euclidean, ATT) are symmetric by construction; other instances are checked on the
 // dense matrix.

@@ -4,7 +4,7 @@
 
 namespace uavcover::mmas_ls {
 
-UnroutedScreen::UnroutedScreen(const routes::Plan& plan, const NeighbourLists* neighbours)
+UnroutedScreen::UnroutedScreen(const routes::Plan& plan, const NearestTargetLists* neighbours)
     : plan_(&plan),
       neighbours_(neighbours),
       stamps_(static_cast<std::size_t>(plan.num_routes()), 0),

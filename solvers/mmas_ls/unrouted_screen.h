@@ -17,7 +17,7 @@ class UnroutedScreen {
  public:
   // `neighbours` null: no screen (every unrouted target on every route). Both must outlive it; the
   // screen follows the plan's edits (per-route version stamps).
-  UnroutedScreen(const routes::Plan& plan, const NeighbourLists* neighbours);
+  UnroutedScreen(const routes::Plan& plan, const NearestTargetLists* neighbours);
 
   // The unrouted targets to try on route r. With a screen it is cached while route r is unchanged,
   // so it may list targets routed since by another route's edit: callers skip routed targets.
@@ -36,7 +36,7 @@ class UnroutedScreen {
 
  private:
   const routes::Plan* plan_;
-  const NeighbourLists* neighbours_;
+  const NearestTargetLists* neighbours_;
   std::vector<unsigned long long> stamps_;       // per route: version + 1 when near_ was built; 0: never
   std::vector<std::vector<NodeIndex>> near_;     // per route, in index order
 };

@@ -64,7 +64,7 @@ TEST(MmasLsLargeInstances, TreeNeighbourListsArePrefixesOfTheExactLists) {
   const Instance instance = uniform_instance(kJustAbove, kRangeFactor);
   ASSERT_TRUE(mmas_ls::is_large_instance(instance));
   const int count = 12;
-  const mmas_ls::NeighbourLists lists = mmas_ls::nearest_targets(instance, count);
+  const mmas_ls::NearestTargetLists lists = mmas_ls::nearest_targets(instance, count);
   ASSERT_EQ(lists.size(), static_cast<std::size_t>(instance.num_nodes()));
   std::size_t total = 0;
   std::vector<NodeIndex> exact;
@@ -93,7 +93,7 @@ TEST(MmasLsLargeInstances, ScreenKeepsTheUnroutedTargetsNearEachRoute) {
   const Instance instance = uniform_instance(kJustAbove, kRangeFactor);
   const Plan plan = Plan::from_solution(instance, nearest_neighbour_routes(instance));
   const int neighbours = 12;
-  const mmas_ls::NeighbourLists lists = mmas_ls::nearest_targets(instance, neighbours);
+  const mmas_ls::NearestTargetLists lists = mmas_ls::nearest_targets(instance, neighbours);
   mmas_ls::UnroutedScreen screen(plan, &lists);
   for (int r = 0; r < plan.num_routes(); ++r) {
     ASSERT_GT(plan.route_size(r), 0);
