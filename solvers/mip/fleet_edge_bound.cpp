@@ -92,46 +92,13 @@ void separate_route_budgets(const OrienteeringModel& model, const double* values
   }
 }
 
-// The root loop of orienteering.h with the route budget cuts besides: solve, add what the point
-// violates, again, until nothing is violated, the value stalls or the deadline. Returns the last
-// minimised value solved to optimality (NaN when none was).
+// The root loop of orienteering.h with the route budget cuts besides.
 RootCuts cut_loop(OsiClpSolverInterface& lp, const OrienteeringModel& model, const Instance& instance,
                   const Deadline& deadline, long long& budget_cuts) {
-  constexpr int kMaxPasses = 300;
-  constexpr int kStallPasses = 10;
-  constexpr double kStall = 1e-6;
-  RootCuts root;
   OrienteeringCounters counters;
-  lp.messageHandler()->setLogLevel(0);
-  std::vector<double> history;
-  for (int pass = 0; pass < kMaxPasses && !deadline.expired(); ++pass) {
-    solve_lp_within(lp, deadline, [&lp, pass] { pass == 0 ? lp.initialSolve() : lp.resolve(); });
-    if (!lp.isProvenOptimal() || deadline.expired()) break;
-    root.bound = lp.getObjValue();
-    if (pass == 0) root.plain = root.bound;
-    root.passes = pass + 1;
-    history.push_back(root.bound);
-    if (history.size() > kStallPasses && history.back() - history[history.size() - 1 - kStallPasses] < kStall) break;
-    const double* values = lp.getColSolution();
-    bool integral = true;
-    for (int column = 0; column < model.num_columns() && integral; ++column) {
-      integral = std::abs(values[column] - std::round(values[column])) <= 1e-5;
-    }
-    OsiCuts cuts;
-    if (integral) {
-      separate_orienteering_candidate(model, instance, values, cuts, counters);
-    } else {
-      separate_orienteering_fractional(model, values, cuts, counters);
-    }
+  return run_root_cut_loop(lp, model, instance, deadline, counters, [&](const double* values, OsiCuts& cuts) {
     separate_route_budgets(model, values, cuts, budget_cuts);
-    if (cuts.sizeRowCuts() == 0) break;
-    for (int k = 0; k < cuts.sizeRowCuts(); ++k) {
-      const OsiRowCut& cut = cuts.rowCut(k);
-      lp.addRow(cut.row(), cut.lb(), cut.ub());
-    }
-    root.rows_added += cuts.sizeRowCuts();
-  }
-  return root;
+  });
 }
 
 // max Σ prize_i y_i over Q after the cut loop (+infinity when no LP was solved to optimality).

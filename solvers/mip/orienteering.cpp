@@ -374,7 +374,7 @@ void OrienteeringCutGenerator::generateCuts(const OsiSolverInterface& solver, Os
 }
 
 RootCuts run_root_cut_loop(OsiClpSolverInterface& lp, const OrienteeringModel& model, const Instance& instance,
-                           const Deadline& deadline, OrienteeringCounters& counters) {
+                           const Deadline& deadline, OrienteeringCounters& counters, const ExtraSeparator& extra) {
   constexpr int kMaxPasses = 300;
   constexpr int kStallPasses = 10;
   constexpr double kStall = 1e-6;
@@ -400,6 +400,7 @@ RootCuts run_root_cut_loop(OsiClpSolverInterface& lp, const OrienteeringModel& m
     } else {
       separate_orienteering_fractional(model, values, cuts, counters);
     }
+    if (extra) extra(values, cuts);
     if (cuts.sizeRowCuts() == 0) break;
     for (int k = 0; k < cuts.sizeRowCuts(); ++k) {
       const OsiRowCut& cut = cuts.rowCut(k);

@@ -92,14 +92,18 @@ std::vector<int> decode_orienteering_route(const OrienteeringModel& model, const
 // and again, until none is violated, the LP value stalls (less than 1e-6 in 10 passes), 300 passes
 // or the deadline. Every row added is globally valid, so the last LP value solved to optimality
 // bounds the minimised objective from below (NaN when none was); CBC then starts from the rows.
+// `extra`, when given, adds globally valid cuts of its own at every pass, after the orienteering
+// cuts (the fleet edge bound's route budget cuts).
 struct RootCuts {
   double plain = std::numeric_limits<double>::quiet_NaN();  // the first pass: the plain LP relaxation
   double bound = std::numeric_limits<double>::quiet_NaN();
   int passes = 0;
   int rows_added = 0;
 };
+using ExtraSeparator = std::function<void(const double* values, OsiCuts& cuts)>;
 RootCuts run_root_cut_loop(OsiClpSolverInterface& lp, const OrienteeringModel& model, const Instance& instance,
-                           const Deadline& deadline, OrienteeringCounters& counters);
+                           const Deadline& deadline, OrienteeringCounters& counters,
+                           const ExtraSeparator& extra = {});
 
 struct OrienteeringPhaseSetup {
   const OrienteeringModel* model = nullptr;

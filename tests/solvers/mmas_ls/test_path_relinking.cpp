@@ -12,25 +12,16 @@
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 #include "solvers/mmas_ls/path_relinking.h"
 #include "solvers/routes/plan.h"
+#include "tests/solvers/mmas_ls/plans.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
 #include "validation/validator.h"
 
 namespace uavcover::mmas_ls {
 namespace {
 
+using uavcover::testing::plan_of;
 using uavcover::testing::random_instance;
-
-bool valid(const Plan& plan) {
-  ClaimedSolution claimed;
-  for (int r = 0; r < plan.num_routes(); ++r) claimed.routes.push_back(plan.route(r));
-  return validate_solution(plan.instance(), claimed).ok();
-}
-
-Plan plan_of(const Instance& instance, const std::vector<std::vector<NodeIndex>>& routes) {
-  Solution solution;
-  for (const auto& targets : routes) solution.routes.push_back(Route{targets});
-  return Plan::from_solution(instance, solution);
-}
+using uavcover::testing::valid;
 
 // Three clusters of two 5-score targets (east, west, north) and 3 UAVs whose range reaches one
 // cluster per route.

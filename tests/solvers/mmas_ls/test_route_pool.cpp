@@ -12,25 +12,16 @@
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/route_pool.h"
 #include "solvers/routes/plan.h"
+#include "tests/solvers/mmas_ls/plans.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
 #include "validation/validator.h"
 
 namespace uavcover::mmas_ls {
 namespace {
 
+using uavcover::testing::plan_of;
 using uavcover::testing::random_instance;
-
-bool valid(const Plan& plan) {
-  ClaimedSolution claimed;
-  for (int r = 0; r < plan.num_routes(); ++r) claimed.routes.push_back(plan.route(r));
-  return validate_solution(plan.instance(), claimed).ok();
-}
-
-Plan plan_of(const Instance& instance, const std::vector<std::vector<NodeIndex>>& routes) {
-  Solution solution;
-  for (const auto& targets : routes) solution.routes.push_back(Route{targets});
-  return Plan::from_solution(instance, solution);
-}
+using uavcover::testing::valid;
 
 // Targets on a line at x = 1..6 from a base at 0, unit scores, 2 UAVs of range 8: a route can reach
 // at most x = 4 and back.
