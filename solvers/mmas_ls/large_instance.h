@@ -8,7 +8,6 @@
 #include "models/instance.h"
 #include "solvers/neighbour_lists.h"
 #include "solvers/nn/nn_solver.h"
-#include "solvers/reachability.h"
 
 namespace uavcover::mmas_ls {
 
@@ -24,8 +23,5 @@ inline constexpr int kLargeRuinTargets = 50;
 inline bool is_large_instance(const Instance& instance) {
   return instance.num_targets() > kLargeInstanceTargets && uavcover::NeighbourLists::applies(instance);
 }
-
-// The score bound: routable_score, O(n) on a rule that keeps the triangle inequality.
-inline Score score_bound(const Instance& instance) { return routable_score(instance); }
 
 }  // namespace uavcover::mmas_ls

@@ -85,7 +85,7 @@ class MmasLsSolver final : public Solver {
     const auto reachable = instance.reachable_targets();
     // The bound counts every target some route could visit: on a matrix that breaks the triangle
     // inequality that is more than the targets whose own round trip fits.
-    const Score bound = mmas_ls::score_bound(instance);
+    const Score bound = routable_score(instance);  // O(n) on rules that keep the triangle inequality
     result.stats.bound = static_cast<double>(bound);
 
     const LocalSearch local_search(instance, params_.neighbours, &context.deadline);

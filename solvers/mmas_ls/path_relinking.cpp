@@ -26,12 +26,7 @@ std::vector<Leg> legs(const Plan& plan) {
   return out;
 }
 
-std::vector<NodeIndex> sorted(std::vector<NodeIndex> targets) {
-  std::sort(targets.begin(), targets.end());
-  return targets;
-}
-
-// The routes of `plan` as sorted target sets, for "does the plan fly this route".
+// Does some route of `plan` visit exactly these targets (in any order)?
 bool flies(const Plan& plan, const std::vector<NodeIndex>& target_set) {
   if (target_set.empty()) return true;
   const int r = plan.route_of(target_set.front());
@@ -121,8 +116,7 @@ bool EliteSet::offer(const Plan& candidate) {
     if (!is_better(candidate.objective(), plans_[closest].objective())) return false;
     slot = closest;
   } else if (plans_.size() >= capacity_) {
-    if (!is_better(candidate.objective(), plans_.back().objective())) return false;
-    slot = plans_.size() - 1;
+    slot = plans_.size() - 1;  // better than the worst: checked on entry
   }
   if (slot == plans_.size()) {
     plans_.push_back(candidate);
@@ -138,7 +132,7 @@ bool EliteSet::offer(const Plan& candidate) {
 std::optional<Plan> relink(const Plan& from, const Plan& guide, const LocalSearch& search) {
   std::vector<std::vector<NodeIndex>> missing;  // the guide's routes `from` does not fly, in flight order
   for (int r = 0; r < guide.num_routes(); ++r) {
-    if (guide.route_size(r) > 0 && !flies(from, sorted(guide.route(r)))) missing.push_back(guide.route(r));
+    if (guide.route_size(r) > 0 && !flies(from, guide.route(r))) missing.push_back(guide.route(r));
   }
   if (missing.size() < 2) return std::nullopt;
   Plan current = from;
