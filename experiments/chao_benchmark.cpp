@@ -305,6 +305,26 @@ BenchmarkReport summarise_benchmark(const std::vector<BenchmarkRun>& runs) {
       report.improvements.push_back(run->instance + " " + std::to_string(run->score) + " > BKS " + std::to_string(bks));
     }
   }
+  // Per instance, the proof (any proven run) or else the tightest bound over its runs.
+  std::map<int, const BenchmarkRun*> proof, tightest;
+  for (const BenchmarkRun& run : runs) {
+    if (run.optimal) {
+      proof.emplace(run.order, &run);
+    } else if (run.bound) {
+      auto& slot = tightest[run.order];
+      if (slot == nullptr || *run.bound < *slot->bound) slot = &run;
+    }
+  }
+  const auto bks_text = [](const BenchmarkRun& run) { return run.bks ? std::to_string(*run.bks) : std::string(kNoBks); };
+  for (const auto& [order, run] : proof) {
+    if (run->bks_proven) continue;
+    report.newly_proven.push_back(run->instance + " " + std::to_string(run->score) + " (BKS " + bks_text(*run) + ")");
+  }
+  for (const auto& [order, run] : tightest) {
+    if (proof.count(order) > 0) continue;
+    report.open_bounds.push_back(run->instance + " " + std::to_string(best.at(order)->score) + " <= " +
+                                 format_shortest(*run->bound) + " (BKS " + bks_text(*run) + ")");
+  }
   return report;
 }
 
@@ -343,6 +363,8 @@ std::string benchmark_markdown(const BenchmarkReport& report, const std::string&
   list("Above an unproven BKS", report.improvements);
   list("Violations (above a proven optimum or the trivial bound; a bound or proven optimum below the BKS)",
        report.violations);
+  if (!report.newly_proven.empty()) list("Proven optimal here, not marked proven in the BKS file", report.newly_proven);
+  if (!report.open_bounds.empty()) list("Not proven: best score <= tightest bound", report.open_bounds);
   if (!report.cut_short.empty()) list("Cut short by SIGINT (not results)", report.cut_short);
   return text;
 }

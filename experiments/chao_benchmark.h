@@ -108,6 +108,10 @@ struct BenchmarkReport {
   // proven optimum below the BKS, which is the score of a known solution.
   std::vector<std::string> violations;
   std::vector<std::string> cut_short;  // "p2.2.a run 1": runs the stop flag (SIGINT) cut short
+  // Exact solvers: instances proven optimal here whose BKS the BKS file does not mark proven (new
+  // proofs), and instances left unproven with their tightest bound, so every bound is in report.md.
+  std::vector<std::string> newly_proven;
+  std::vector<std::string> open_bounds;
 };
 
 // Gap of a score to the BKS in percent (0 when the BKS is 0); negative when above.

@@ -113,6 +113,30 @@ TEST(ChaoBenchmark, SummaryFlagsBoundsAndOptimaBelowTheBks) {
   EXPECT_NE(benchmark_markdown(report, "mip").find("1 (25.00%)"), std::string::npos);
 }
 
+TEST(ChaoBenchmark, ReportListsNewProofsAndEveryOpenInstancesTightestBound) {
+  BenchmarkRun known = run_of("a", 0, 10);  // proven here, and in the BKS file
+  known.optimal = true;
+  known.bound = 10.0;
+  BenchmarkRun fresh = run_of("b", 1, 10, false);  // proven here only
+  fresh.optimal = true;
+  BenchmarkRun loose = run_of("c", 2, 9, false);  // two runs: the report keeps the tighter bound
+  loose.bound = 12.5;
+  BenchmarkRun tight = loose;
+  tight.run = 2;
+  tight.score = 8;
+  tight.bound = 11.0;
+  BenchmarkRun heuristic = run_of("d", 3, 10);  // no bound at all: nothing to list
+  const BenchmarkReport report = summarise_benchmark({known, fresh, loose, tight, heuristic});
+  EXPECT_EQ(report.newly_proven, std::vector<std::string>{"b 10 (BKS 10)"});
+  // The best score over the runs, the tightest bound over the runs.
+  EXPECT_EQ(report.open_bounds, std::vector<std::string>{"c 9 <= 11 (BKS 10)"});
+  const std::string text = benchmark_markdown(report, "mip");
+  EXPECT_NE(text.find("Proven optimal here, not marked proven in the BKS file (1): b 10 (BKS 10)"), std::string::npos);
+  EXPECT_NE(text.find("Not proven: best score <= tightest bound (1): c 9 <= 11 (BKS 10)"), std::string::npos);
+  // A heuristic's report has neither list.
+  EXPECT_EQ(benchmark_markdown(summarise_benchmark({heuristic}), "mmas-ls").find("Not proven"), std::string::npos);
+}
+
 TEST(ChaoBenchmark, ParsesSetsAndShards) {
   EXPECT_EQ(parse_set_list("all").size(), 7U);
   EXPECT_EQ(parse_set_list("4-6,1"), (std::vector<int>{1, 4, 5, 6}));
