@@ -113,10 +113,6 @@ double maximise(OsiClpSolverInterface& lp, const OrienteeringModel& model, const
 
 }  // namespace
 
-bool symmetric_closed_tours(const TopFormulation& f, const Instance& instance) {
-  return orienteering_model_applies(one_route(f), instance);
-}
-
 nlohmann::json FleetEdgeBound::to_json() const {
   const auto finite = [](double value) { return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr); };
   nlohmann::json json = {{"method", "scaled-edge-lp"}, {"bound", finite(bound)}, {"plain", finite(plain)},

@@ -26,10 +26,6 @@
 
 namespace uavcover::mip {
 
-// The edge model holds every route of the instance: closed tours on distances symmetric among the
-// base and the reachable targets (orienteering_model_applies without the one-UAV condition).
-bool symmetric_closed_tours(const TopFormulation& f, const Instance& instance);
-
 struct FleetEdgeBound {
   // m · (scaled LP value): +infinity when the LP was not solved to optimality once.
   double bound = std::numeric_limits<double>::infinity();

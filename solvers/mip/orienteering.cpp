@@ -177,8 +177,8 @@ void separate_logical(const OrienteeringModel& model, const double* values, OsiC
 
 }  // namespace
 
-bool orienteering_model_applies(const TopFormulation& f, const Instance& instance) {
-  if (f.uavs != 1 || !instance.closed_tours() || f.num_targets() == 0) return false;
+bool symmetric_closed_tours(const TopFormulation& f, const Instance& instance) {
+  if (!instance.closed_tours() || f.num_targets() == 0) return false;
   const NodeIndex start = Instance::start_depot();
   const NodeIndex end = instance.end_depot();
   for (int t = 1; t <= f.num_targets(); ++t) {
@@ -193,6 +193,10 @@ bool orienteering_model_applies(const TopFormulation& f, const Instance& instanc
     }
   }
   return true;
+}
+
+bool orienteering_model_applies(const TopFormulation& f, const Instance& instance) {
+  return f.uavs == 1 && symmetric_closed_tours(f, instance);
 }
 
 OrienteeringModel build_orienteering_model(const TopFormulation& f) {

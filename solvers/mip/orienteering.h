@@ -44,8 +44,10 @@ struct OrienteeringModel {
   int num_columns() const { return static_cast<int>(edges.size()) + formulation->num_targets(); }
 };
 
-// The edge model is exact when there is one UAV, the tour is closed and the distances among the
-// base and the reachable targets are symmetric (d(s,t) = d(t,e) too).
+// The edge model holds every route of the instance: closed tours on distances symmetric among the
+// base and the reachable targets (d(s,t) = d(t,e) too).
+bool symmetric_closed_tours(const TopFormulation& f, const Instance& instance);
+// The edge model is exact: symmetric closed tours and one UAV.
 bool orienteering_model_applies(const TopFormulation& f, const Instance& instance);
 // Edges from the formulation's arcs (an edge wherever an arc runs either way).
 OrienteeringModel build_orienteering_model(const TopFormulation& f);
