@@ -277,6 +277,7 @@ int run_benchmark(BenchmarkArgs& args) {
   options.shard = parse_shard(args.shard);
   options.solver = args.run.solver;
   options.runs = args.runs;
+  options.first_seed = args.run.seed;
   options.time_limit_s = args.run.time_limit_s;
   options.threads = args.run.threads;
   options.solver_options = args.run.options();
@@ -419,11 +420,13 @@ CommandRunner add_benchmark_command(CLI::App& app) {
   CLI::App* command = app.add_subcommand("benchmark", "run a solver on the Chao TOP benchmark against the BKS");
   command->add_option("suite", args->suite, "benchmark suite: chao")->required();
   command->add_option("--sets", args->sets, "sets 1..7: 1,2,3 or 4-7 or all")->capture_default_str();
-  add_number_option(*command, "--runs", args->runs, "runs per instance (seeds 1..runs)", 1, kMaxInt, true);
+  add_number_option(*command, "--runs", args->runs, "runs per instance (seeds --seed, --seed + 1, ...)", 1, kMaxInt,
+                    true);
   command->add_option("--shard", args->shard, "run the i-th of N disjoint slices: i/N")->capture_default_str();
   command->add_option("--out", args->out, "output folder")->capture_default_str();
   command->add_option("--data-dir", args->options.data_dir, "first place to look for chao/");
   add_run_options(*command, args->run);
+  command->get_option("--seed")->description("seed of run 1; run k uses --seed + k - 1 (same seed, same result)");
   command->add_flag("--quiet,-q", args->quiet, "no progress on stderr");
   return [args, command] { return command->parsed() ? run_benchmark(*args) : -1; };
 }

@@ -45,6 +45,10 @@ std::vector<BenchmarkRun> run_chao_benchmark(const BenchmarkOptions& options, co
                                              std::vector<BenchmarkFailure>* failures) {
   if (options.runs < 1) throw std::invalid_argument("--runs must be at least 1");
   if (options.threads < 1) throw std::invalid_argument("--threads must be at least 1");
+  if (options.first_seed > std::numeric_limits<Seed>::max() - static_cast<Seed>(options.runs - 1)) {
+    throw std::invalid_argument("--seed " + std::to_string(options.first_seed) + " with --runs " +
+                                std::to_string(options.runs) + " runs past the largest seed");
+  }
   check_solvers({options.solver}, options.solver_options);
   const ChaoCatalogue catalogue = load_chao_catalogue(options.data_dir);
   std::map<std::string, int> order;
@@ -58,7 +62,7 @@ std::vector<BenchmarkRun> run_chao_benchmark(const BenchmarkOptions& options, co
     const Instance instance = load_instance(entry.file.string(), LoadOptions{});
     RunSpec spec;
     spec.solver = options.solver;
-    spec.seed = static_cast<Seed>(run_number);
+    spec.seed = options.first_seed + static_cast<Seed>(run_number - 1);
     spec.time_limit_s = options.time_limit_s;
     spec.threads = 1;
     spec.stop_flag = options.stop_flag;

@@ -18,7 +18,8 @@ namespace uavcover {
 struct BenchmarkOptions {
   std::vector<int> sets = {1, 2, 3, 4, 5, 6, 7};
   std::string solver = "mmas-ls";
-  int runs = 1;               // seeds 1..runs
+  int runs = 1;
+  Seed first_seed = 1;  // run k (1..runs) uses seed first_seed + k - 1
   double time_limit_s = 0.0;  // per run; <= 0: the solver's own budget
   int threads = 1;            // instances run in parallel, each solver on one thread
   Shard shard;

@@ -47,6 +47,7 @@ ShardManifest start_manifest(const BenchmarkOptions& options, const std::vector<
   manifest.sets = options.sets;
   manifest.solver = options.solver;
   manifest.runs = options.runs;
+  manifest.first_seed = options.first_seed;
   manifest.time_limit_s = options.time_limit_s;
   for (const ChaoEntry& entry : instances) manifest.instances.push_back(entry.name);
   return manifest;
@@ -75,6 +76,7 @@ std::string shard_manifest_json(const ShardManifest& manifest) {
       {"sets", manifest.sets},
       {"solver", manifest.solver},
       {"runs", manifest.runs},
+      {"first_seed", manifest.first_seed},
       {"time_limit_s", manifest.time_limit_s},
       {"status", manifest.status},
       {"instances", manifest.instances},
@@ -101,6 +103,8 @@ ShardManifest read_shard_manifest(const fs::path& path) {
     manifest.sets = json.at("sets").get<std::vector<int>>();
     manifest.solver = json.at("solver").get<std::string>();
     manifest.runs = json.at("runs").get<int>();
+    // Manifests from before --seed reached the benchmark ran seeds 1..runs.
+    manifest.first_seed = json.value("first_seed", Seed{1});
     manifest.time_limit_s = json.at("time_limit_s").get<double>();
     manifest.status = json.at("status").get<std::string>();
     manifest.instances = json.at("instances").get<std::vector<std::string>>();
@@ -152,6 +156,8 @@ std::vector<std::string> shard_completeness_problems(const std::vector<ShardFold
       difference = "sets " + set_text(m.sets) + ", not " + set_text(first.manifest.sets);
     } else if (m.runs != first.manifest.runs) {
       difference = std::to_string(m.runs) + " run(s) per instance, not " + std::to_string(first.manifest.runs);
+    } else if (m.first_seed != first.manifest.first_seed) {
+      difference = "first seed " + std::to_string(m.first_seed) + ", not " + std::to_string(first.manifest.first_seed);
     } else if (m.time_limit_s != first.manifest.time_limit_s) {
       difference = "time limit " + format_shortest(m.time_limit_s) + " s, not " +
                    format_shortest(first.manifest.time_limit_s) + " s";

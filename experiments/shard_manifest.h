@@ -17,6 +17,7 @@ struct ShardManifest {
   std::vector<int> sets;
   std::string solver;
   int runs = 1;
+  Seed first_seed = 1;
   double time_limit_s = 0.0;
   std::string status = "running";      // "running", "complete", "failed" or "interrupted"
   std::vector<std::string> instances;  // given to the shard, in catalogue order
@@ -49,7 +50,7 @@ ShardFolder read_shard_folder(const std::string& folder);
 // Everything that keeps the folders from being one whole benchmark, one message per problem, each
 // naming the shard (i/N and folder) and, where there is one, the instance: failed runs, shards that
 // never finished or were interrupted, runs.csv rows missing or not given to the shard, shards missing or given twice,
-// and shards of different benchmarks (solver, sets, runs, time limit or shard count). Empty when the
+// and shards of different benchmarks (solver, sets, runs, first seed, time limit or shard count). Empty when the
 // folders hold the whole benchmark.
 std::vector<std::string> shard_completeness_problems(const std::vector<ShardFolder>& shards);
 

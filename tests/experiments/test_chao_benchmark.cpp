@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -9,6 +10,8 @@
 #include "instances/generator.h"
 #include "instances/input_error.h"
 #include "tests/benchmark_data.h"
+#include "tests/experiments/chao_fixture.h"
+#include "tests/temp_folder.h"
 
 namespace uavcover {
 namespace {
@@ -135,6 +138,36 @@ TEST(ChaoBenchmark, ReportListsNewProofsAndEveryOpenInstancesTightestBound) {
   EXPECT_NE(text.find("Not proven: best score <= tightest bound (1): c 9 <= 11 (BKS 10)"), std::string::npos);
   // A heuristic's report has neither list.
   EXPECT_EQ(benchmark_markdown(summarise_benchmark({heuristic}), "mmas-ls").find("Not proven"), std::string::npos);
+}
+
+// `benchmark --seed S --runs N` runs seeds S..S+N-1, so seeds can be run one at a time and still
+// line up with a run of all of them.
+TEST(ChaoBenchmark, RunsStartAtTheFirstSeed) {
+  testing::TempFolder folder;
+  test_support::write_chao_data(folder.path(), {"p1.2.za"});
+  BenchmarkOptions options;
+  options.sets = {1};
+  options.solver = "mmas-ls";
+  options.data_dir = folder.path().string();
+  options.runs = 2;
+  options.first_seed = 3;
+  const auto runs = run_chao_benchmark(options);
+  ASSERT_EQ(runs.size(), 2U);
+  EXPECT_EQ(runs[0].run, 1);
+  EXPECT_EQ(runs[0].seed, 3U);
+  EXPECT_EQ(runs[1].run, 2);
+  EXPECT_EQ(runs[1].seed, 4U);
+  options.runs = 1;
+  options.first_seed = 4;
+  const auto alone = run_chao_benchmark(options);
+  ASSERT_EQ(alone.size(), 1U);
+  EXPECT_EQ(alone[0].seed, 4U);
+  EXPECT_EQ(alone[0].score, runs[1].score);
+  EXPECT_EQ(alone[0].distance, runs[1].distance);
+
+  options.runs = 2;
+  options.first_seed = std::numeric_limits<Seed>::max();
+  EXPECT_THROW(run_chao_benchmark(options), std::invalid_argument);
 }
 
 TEST(ChaoBenchmark, ParsesSetsAndShards) {

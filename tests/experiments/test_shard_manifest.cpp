@@ -177,5 +177,32 @@ TEST(ShardManifest, ShardsOfDifferentBenchmarksAreRefused) {
                          "instance, not 2");
 }
 
+TEST(ShardManifest, ShardsFromDifferentFirstSeedsAreRefused) {
+  testing::TempFolder dir;
+  write_chao_data(dir.path(), {"p1.2.za", "p1.2.zb"});
+  BenchmarkOptions options;
+  options.sets = {1};
+  options.solver = "nn";
+  options.data_dir = dir.path().string();
+  const ShardFolder first = run_shard(options, 1, 2);
+  options.first_seed = 2;
+  const ShardFolder second = run_shard(options, 2, 2);
+  EXPECT_EQ(second.runs.at(0).seed, 2U);
+  const auto problems = shard_completeness_problems({first, second});
+  ASSERT_EQ(problems.size(), 1U) << joined(problems);
+  EXPECT_EQ(problems[0], "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): first seed 2, "
+                         "not 1");
+  // The first seed survives shard.json; a manifest written before it existed reads as seed 1.
+  const auto path = dir.path() / "shard.json";
+  std::ofstream(path) << shard_manifest_json(second.manifest);
+  EXPECT_EQ(read_shard_manifest(path).first_seed, 2U);
+  std::string old_format = shard_manifest_json(first.manifest);
+  const auto at = old_format.find("\"first_seed\"");
+  ASSERT_NE(at, std::string::npos);
+  old_format.erase(at, old_format.find('\n', at) - at + 1);
+  std::ofstream(path) << old_format;
+  EXPECT_EQ(read_shard_manifest(path).first_seed, 1U);
+}
+
 }  // namespace
 }  // namespace uavcover
