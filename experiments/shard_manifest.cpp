@@ -9,6 +9,7 @@
 
 #include "instances/input_error.h"
 #include "reports/text_format.h"
+#include "solvers/registry.h"
 
 namespace uavcover {
 
@@ -33,6 +34,21 @@ std::string some_names(const std::vector<std::string>& names) {
   return text;
 }
 
+// The first parameter two shards set differently: "stall_iterations 300, not 0".
+std::string parameter_difference(const nlohmann::json& mine, const nlohmann::json& first) {
+  if (mine.is_object() && first.is_object()) {
+    for (const auto& [key, value] : mine.items()) {
+      const auto other = first.find(key);
+      if (other == first.end()) return key + " " + value.dump() + ", not set";
+      if (*other != value) return key + " " + value.dump() + ", not " + other->dump();
+    }
+    for (const auto& [key, value] : first.items()) {
+      if (!mine.contains(key)) return key + " not set, not " + value.dump();
+    }
+  }
+  return mine.dump() + ", not " + first.dump();
+}
+
 std::string set_text(const std::vector<int>& sets) {
   std::string text;
   for (int set : sets) text += (text.empty() ? "" : ",") + std::to_string(set);
@@ -48,6 +64,7 @@ ShardManifest start_manifest(const BenchmarkOptions& options, const std::vector<
   manifest.solver = options.solver;
   manifest.runs = options.runs;
   manifest.first_seed = options.first_seed;
+  manifest.parameters = make_solver(options.solver, options.solver_options)->parameters();
   manifest.time_limit_s = options.time_limit_s;
   for (const ChaoEntry& entry : instances) manifest.instances.push_back(entry.name);
   return manifest;
@@ -78,6 +95,7 @@ std::string shard_manifest_json(const ShardManifest& manifest) {
       {"runs", manifest.runs},
       {"first_seed", manifest.first_seed},
       {"time_limit_s", manifest.time_limit_s},
+      {"parameters", manifest.parameters},
       {"status", manifest.status},
       {"instances", manifest.instances},
       {"finished", manifest.finished},
@@ -106,6 +124,7 @@ ShardManifest read_shard_manifest(const fs::path& path) {
     // Manifests from before --seed reached the benchmark ran seeds 1..runs.
     manifest.first_seed = json.value("first_seed", Seed{1});
     manifest.time_limit_s = json.at("time_limit_s").get<double>();
+    if (json.contains("parameters")) manifest.parameters = json.at("parameters");
     manifest.status = json.at("status").get<std::string>();
     manifest.instances = json.at("instances").get<std::vector<std::string>>();
     manifest.finished = json.at("finished").get<std::vector<std::string>>();
@@ -161,6 +180,9 @@ std::vector<std::string> shard_completeness_problems(const std::vector<ShardFold
     } else if (m.time_limit_s != first.manifest.time_limit_s) {
       difference = "time limit " + format_shortest(m.time_limit_s) + " s, not " +
                    format_shortest(first.manifest.time_limit_s) + " s";
+    } else if (!m.parameters.is_null() && !first.manifest.parameters.is_null() &&
+               m.parameters != first.manifest.parameters) {
+      difference = "solver parameters " + parameter_difference(m.parameters, first.manifest.parameters);
     } else if (m.shard.count != first.manifest.shard.count) {
       difference = std::to_string(m.shard.count) + " shards, not " + std::to_string(first.manifest.shard.count);
     }

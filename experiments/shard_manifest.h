@@ -5,6 +5,7 @@
 // scheduler (time limit, node failure) still says so. merge reads the manifests to refuse shards
 // that do not add up to the whole benchmark instead of reporting a part as if it were whole.
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,8 @@ struct ShardManifest {
   int runs = 1;
   Seed first_seed = 1;
   double time_limit_s = 0.0;
+  // The solver's parameters as its runs print them; null in manifests from before they were kept.
+  nlohmann::json parameters;
   std::string status = "running";      // "running", "complete", "failed" or "interrupted"
   std::vector<std::string> instances;  // given to the shard, in catalogue order
   std::vector<std::string> finished;   // instances whose every run is in runs.csv
@@ -50,7 +53,7 @@ ShardFolder read_shard_folder(const std::string& folder);
 // Everything that keeps the folders from being one whole benchmark, one message per problem, each
 // naming the shard (i/N and folder) and, where there is one, the instance: failed runs, shards that
 // never finished or were interrupted, runs.csv rows missing or not given to the shard, shards missing or given twice,
-// and shards of different benchmarks (solver, sets, runs, first seed, time limit or shard count). Empty when the
+// and shards of different benchmarks (solver, sets, runs, first seed, time limit, solver parameters or shard count). Empty when the
 // folders hold the whole benchmark.
 std::vector<std::string> shard_completeness_problems(const std::vector<ShardFolder>& shards);
 

@@ -177,6 +177,29 @@ TEST(ShardManifest, ShardsOfDifferentBenchmarksAreRefused) {
                          "instance, not 2");
 }
 
+TEST(ShardManifest, ShardsWithDifferentSolverParametersAreRefused) {
+  testing::TempFolder dir;
+  write_chao_data(dir.path(), {"p1.2.za", "p1.2.zb"});
+  BenchmarkOptions options;
+  options.sets = {1};
+  options.solver = "mmas-ls";
+  options.data_dir = dir.path().string();
+  const ShardFolder first = run_shard(options, 1, 2);
+  EXPECT_EQ(first.manifest.parameters.at("stall_iterations"), 0);
+  options.solver_options.mmas_ls.stall_iterations = 300;
+  ShardFolder second = run_shard(options, 2, 2);
+  const auto problems = shard_completeness_problems({first, second});
+  ASSERT_EQ(problems.size(), 1U) << joined(problems);
+  EXPECT_EQ(problems[0], "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): solver "
+                         "parameters stall_iterations 300, not 0");
+  // Kept through shard.json; a manifest from before parameters were kept is not judged on them.
+  const auto path = dir.path() / "shard.json";
+  std::ofstream(path) << shard_manifest_json(second.manifest);
+  EXPECT_EQ(read_shard_manifest(path).parameters, second.manifest.parameters);
+  second.manifest.parameters = nullptr;
+  EXPECT_TRUE(shard_completeness_problems({first, second}).empty()) << joined(shard_completeness_problems({first, second}));
+}
+
 TEST(ShardManifest, ShardsFromDifferentFirstSeedsAreRefused) {
   testing::TempFolder dir;
   write_chao_data(dir.path(), {"p1.2.za", "p1.2.zb"});
