@@ -309,6 +309,19 @@ BenchmarkReport summarise_benchmark(const std::vector<BenchmarkRun>& runs) {
       report.improvements.push_back(run->instance + " " + std::to_string(run->score) + " > BKS " + std::to_string(bks));
     }
   }
+  std::map<Seed, std::pair<int, int>> seed_counts;  // seed -> (runs at BKS, runs with a BKS)
+  for (const BenchmarkRun& run : runs) {
+    if (!run.bks) continue;
+    auto& [at_bks, with_bks] = seed_counts[run.seed];
+    ++with_bks;
+    if (run.score >= *run.bks) ++at_bks;
+  }
+  if (seed_counts.size() > 1) {
+    for (const auto& [seed, counts] : seed_counts) {
+      report.per_seed.push_back("seed " + std::to_string(seed) + ": " + std::to_string(counts.first) + " of " +
+                                std::to_string(counts.second));
+    }
+  }
   // Per instance, the proof (any proven run) or else the tightest bound over its runs.
   std::map<int, const BenchmarkRun*> proof, tightest;
   for (const BenchmarkRun& run : runs) {
@@ -363,6 +376,7 @@ std::string benchmark_markdown(const BenchmarkReport& report, const std::string&
     for (std::size_t k = 0; k < items.size(); ++k) text += (k == 0 ? ": " : ", ") + items[k];
     text += "\n";
   };
+  if (!report.per_seed.empty()) list("Runs at the BKS, per seed", report.per_seed);
   list("Below the BKS", report.misses);
   list("Above an unproven BKS", report.improvements);
   list("Violations (above a proven optimum or the trivial bound; a bound or proven optimum below the BKS)",

@@ -170,6 +170,25 @@ TEST(ChaoBenchmark, RunsStartAtTheFirstSeed) {
   EXPECT_THROW(run_chao_benchmark(options), std::invalid_argument);
 }
 
+TEST(ChaoBenchmark, ReportCountsRunsAtTheBksPerSeed) {
+  BenchmarkRun a1 = run_of("a", 0, 10);
+  BenchmarkRun a2 = run_of("a", 0, 9);
+  a2.run = 2;
+  a2.seed = 2;
+  BenchmarkRun b1 = run_of("b", 1, 10);
+  BenchmarkRun b2 = run_of("b", 1, 10);
+  b2.run = 2;
+  b2.seed = 2;
+  BenchmarkRun no_bks = run_of("c", 2, 3);  // counted nowhere: nothing to reach
+  no_bks.bks.reset();
+  const BenchmarkReport report = summarise_benchmark({a1, a2, b1, b2, no_bks});
+  EXPECT_EQ(report.per_seed, (std::vector<std::string>{"seed 1: 2 of 2", "seed 2: 1 of 2"}));
+  EXPECT_NE(benchmark_markdown(report, "mmas-ls").find("Runs at the BKS, per seed (2): seed 1: 2 of 2, seed 2: 1 of 2"),
+            std::string::npos);
+  // One seed: the set table says it all.
+  EXPECT_TRUE(summarise_benchmark({a1, b1}).per_seed.empty());
+}
+
 TEST(ChaoBenchmark, ParsesSetsAndShards) {
   EXPECT_EQ(parse_set_list("all").size(), 7U);
   EXPECT_EQ(parse_set_list("4-6,1"), (std::vector<int>{1, 4, 5, 6}));
