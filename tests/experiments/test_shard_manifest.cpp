@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <string>
 
 #include "experiments/chao_catalogue.h"
 #include "experiments/shard_manifest.h"
@@ -47,6 +48,16 @@ BenchmarkOptions nn_on_set(int set) {
   options.sets = {set};
   options.solver = "nn";
   options.runs = 2;
+  return options;
+}
+
+// Two tiny set-1 instances written to `dir`, one run each with `solver`.
+BenchmarkOptions two_tiny_instances(const TempFolder& dir, const std::string& solver) {
+  write_chao_data(dir.path(), {"p1.2.za", "p1.2.zb"});
+  BenchmarkOptions options;
+  options.sets = {1};
+  options.solver = solver;
+  options.data_dir = dir.path().string();
   return options;
 }
 
@@ -179,11 +190,7 @@ TEST(ShardManifest, ShardsOfDifferentBenchmarksAreRefused) {
 
 TEST(ShardManifest, ShardsWithDifferentSolverParametersAreRefused) {
   testing::TempFolder dir;
-  write_chao_data(dir.path(), {"p1.2.za", "p1.2.zb"});
-  BenchmarkOptions options;
-  options.sets = {1};
-  options.solver = "mmas-ls";
-  options.data_dir = dir.path().string();
+  BenchmarkOptions options = two_tiny_instances(dir, "mmas-ls");
   const ShardFolder first = run_shard(options, 1, 2);
   EXPECT_EQ(first.manifest.parameters.at("stall_iterations"), 0);
   options.solver_options.mmas_ls.stall_iterations = 300;
@@ -202,11 +209,7 @@ TEST(ShardManifest, ShardsWithDifferentSolverParametersAreRefused) {
 
 TEST(ShardManifest, ShardsFromDifferentFirstSeedsAreRefused) {
   testing::TempFolder dir;
-  write_chao_data(dir.path(), {"p1.2.za", "p1.2.zb"});
-  BenchmarkOptions options;
-  options.sets = {1};
-  options.solver = "nn";
-  options.data_dir = dir.path().string();
+  BenchmarkOptions options = two_tiny_instances(dir, "nn");
   const ShardFolder first = run_shard(options, 1, 2);
   options.first_seed = 2;
   const ShardFolder second = run_shard(options, 2, 2);
