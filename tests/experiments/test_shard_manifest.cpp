@@ -51,6 +51,14 @@ BenchmarkOptions nn_on_set(int set) {
   return options;
 }
 
+// The one problem shard_completeness_problems finds in `shards` (a failure, and "", unless there
+// is exactly one).
+std::string only_problem(const std::vector<ShardFolder>& shards) {
+  const std::vector<std::string> problems = shard_completeness_problems(shards);
+  EXPECT_EQ(problems.size(), 1U) << joined(problems);
+  return problems.size() == 1 ? problems[0] : std::string{};
+}
+
 // Two tiny set-1 instances written to `dir`, one run each with `solver`.
 BenchmarkOptions two_tiny_instances(const TempFolder& dir, const std::string& solver) {
   write_chao_data(dir.path(), {"p1.2.za", "p1.2.zb"});
@@ -103,16 +111,12 @@ TEST(ShardManifest, ShardsOfTheWholeBenchmarkHaveNoProblems) {
 TEST(ShardManifest, AMissingOrDuplicatedShardIsNamed) {
   UAVCOVER_NEED_INSTANCE("p2.2.a");
   std::vector<ShardFolder> shards = {run_shard(nn_on_set(2), 1, 3), run_shard(nn_on_set(2), 3, 3)};
-  auto problems = shard_completeness_problems(shards);
-  ASSERT_EQ(problems.size(), 1U) << joined(problems);
-  EXPECT_EQ(problems[0], "shard 2/3 is missing: no folder given holds it");
+  EXPECT_EQ(only_problem(shards), "shard 2/3 is missing: no folder given holds it");
 
   shards.push_back(run_shard(nn_on_set(2), 2, 3));
   shards.push_back(shards[0]);
   shards.back().folder = "copy-of-shard-1";
-  problems = shard_completeness_problems(shards);
-  ASSERT_EQ(problems.size(), 1U) << joined(problems);
-  EXPECT_EQ(problems[0], "shard 1/3 is given twice: shard-1 and copy-of-shard-1");
+  EXPECT_EQ(only_problem(shards), "shard 1/3 is given twice: shard-1 and copy-of-shard-1");
 }
 
 TEST(ShardManifest, AShardWithABadInstanceNamesTheShardAndTheInstance) {
@@ -159,9 +163,8 @@ TEST(ShardManifest, AShardThatNeverFinishedOrLostRowsIsRefused) {
   ShardFolder stopped = shards[1];
   finish_manifest(stopped.manifest, stopped.runs, {}, true);
   EXPECT_EQ(stopped.manifest.status, "interrupted");
-  problems = shard_completeness_problems({shards[0], stopped});
-  ASSERT_EQ(problems.size(), 1U) << joined(problems);
-  EXPECT_EQ(problems[0], "shard 2/2 (shard-2) was interrupted (Ctrl-C): its runs were cut short; run it again");
+  EXPECT_EQ(only_problem({shards[0], stopped}),
+            "shard 2/2 (shard-2) was interrupted (Ctrl-C): its runs were cut short; run it again");
 
   // A row missing from runs.csv, and one that was never given to the shard.
   ShardFolder truncated = shards[1];
@@ -182,10 +185,9 @@ TEST(ShardManifest, ShardsOfDifferentBenchmarksAreRefused) {
   const ShardFolder first = run_shard(nn_on_set(2), 1, 2);
   BenchmarkOptions other = nn_on_set(2);
   other.runs = 1;
-  const auto problems = shard_completeness_problems({first, run_shard(other, 2, 2)});
-  ASSERT_EQ(problems.size(), 1U) << joined(problems);
-  EXPECT_EQ(problems[0], "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): 1 run(s) per "
-                         "instance, not 2");
+  EXPECT_EQ(only_problem({first, run_shard(other, 2, 2)}),
+            "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): "
+            "1 run(s) per instance, not 2");
 }
 
 TEST(ShardManifest, ShardsWithDifferentSolverParametersAreRefused) {
@@ -195,10 +197,9 @@ TEST(ShardManifest, ShardsWithDifferentSolverParametersAreRefused) {
   EXPECT_EQ(first.manifest.parameters.at("stall_iterations"), 0);
   options.solver_options.mmas_ls.stall_iterations = 300;
   ShardFolder second = run_shard(options, 2, 2);
-  const auto problems = shard_completeness_problems({first, second});
-  ASSERT_EQ(problems.size(), 1U) << joined(problems);
-  EXPECT_EQ(problems[0], "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): solver "
-                         "parameters stall_iterations 300, not 0");
+  EXPECT_EQ(only_problem({first, second}),
+            "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): "
+            "solver parameters stall_iterations 300, not 0");
   // Kept through shard.json; a manifest from before parameters were kept is not judged on them.
   const auto path = dir.path() / "shard.json";
   std::ofstream(path) << shard_manifest_json(second.manifest);
@@ -214,10 +215,9 @@ TEST(ShardManifest, ShardsFromDifferentFirstSeedsAreRefused) {
   options.first_seed = 2;
   const ShardFolder second = run_shard(options, 2, 2);
   EXPECT_EQ(second.runs.at(0).seed, 2U);
-  const auto problems = shard_completeness_problems({first, second});
-  ASSERT_EQ(problems.size(), 1U) << joined(problems);
-  EXPECT_EQ(problems[0], "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): first seed 2, "
-                         "not 1");
+  EXPECT_EQ(only_problem({first, second}),
+            "shard 2/2 (shard-2) belongs to a different benchmark than shard 1/2 (shard-1): "
+            "first seed 2, not 1");
   // The first seed survives shard.json; a manifest written before it existed reads as seed 1.
   const auto path = dir.path() / "shard.json";
   std::ofstream(path) << shard_manifest_json(second.manifest);
