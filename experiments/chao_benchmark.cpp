@@ -16,6 +16,7 @@
 #include "reports/svg_chart.h"
 #include "reports/table.h"
 #include "reports/text_format.h"
+#include "solvers/registry.h"
 
 namespace uavcover {
 
@@ -381,8 +382,11 @@ std::string benchmark_markdown(const BenchmarkReport& report, const std::string&
   list("Above an unproven BKS", report.improvements);
   list("Violations (above a proven optimum or the trivial bound; a bound or proven optimum below the BKS)",
        report.violations);
-  if (!report.newly_proven.empty()) list("Proven optimal here, not marked proven in the BKS file", report.newly_proven);
-  if (!report.open_bounds.empty()) list("Not proven: best score <= tightest bound", report.open_bounds);
+  // A heuristic's bound is the trivial one (every reachable target): listing it per instance says nothing.
+  if (is_exact_solver(solver)) {
+    if (!report.newly_proven.empty()) list("Proven optimal here, not marked proven in the BKS file", report.newly_proven);
+    if (!report.open_bounds.empty()) list("Not proven: best score <= tightest bound", report.open_bounds);
+  }
   if (!report.cut_short.empty()) list("Cut short by SIGINT (not results)", report.cut_short);
   return text;
 }

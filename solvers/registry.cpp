@@ -57,9 +57,9 @@ const std::vector<SolverEntry>& solver_registry() {
       {"mmas-ls", "MAX-MIN Ant System with local search and ruin-and-recreate (strongest TOP heuristic)",
        [](const SolverOptions& o) { return make_mmas_ls_solver(o.mmas_ls); }},
       {"mip", "exact TOP MIP on CBC: distance-flow model, connectivity and clique cuts",
-       [](const SolverOptions& o) { return make_mip_solver(o.mip, mip_warm_start(o.mip)); }},
+       [](const SolverOptions& o) { return make_mip_solver(o.mip, mip_warm_start(o.mip)); }, true},
       {"exact-dp", "exact subset DP for tiny instances (Held-Karp + packing)",
-       [](const SolverOptions& o) { return make_exact_dp_solver(o.exact_dp); }},
+       [](const SolverOptions& o) { return make_exact_dp_solver(o.exact_dp); }, true},
   };
   return registry;
 }
@@ -68,6 +68,13 @@ std::vector<std::string> solver_names() {
   std::vector<std::string> names;
   for (const auto& entry : solver_registry()) names.push_back(entry.name);
   return names;
+}
+
+bool is_exact_solver(std::string_view name) {
+  for (const auto& entry : solver_registry()) {
+    if (entry.name == name) return entry.exact;
+  }
+  return false;
 }
 
 std::unique_ptr<Solver> make_solver(std::string_view name, const SolverOptions& options) {

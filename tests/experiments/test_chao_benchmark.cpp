@@ -136,8 +136,11 @@ TEST(ChaoBenchmark, ReportListsNewProofsAndEveryOpenInstancesTightestBound) {
   const std::string text = benchmark_markdown(report, "mip");
   EXPECT_NE(text.find("Proven optimal here, not marked proven in the BKS file (1): b 10 (BKS 10)"), std::string::npos);
   EXPECT_NE(text.find("Not proven: best score <= tightest bound (1): c 9 <= 11 (BKS 10)"), std::string::npos);
-  // A heuristic's report has neither list.
+  // A heuristic's report has neither list, even with bounds (its own are the trivial one).
   EXPECT_EQ(benchmark_markdown(summarise_benchmark({heuristic}), "mmas-ls").find("Not proven"), std::string::npos);
+  EXPECT_EQ(benchmark_markdown(report, "mmas-ls").find("Not proven"), std::string::npos);
+  EXPECT_EQ(benchmark_markdown(report, "mmas-ls").find("Proven optimal here"), std::string::npos);
+  EXPECT_NE(benchmark_markdown(report, "exact-dp").find("Not proven"), std::string::npos);
 }
 
 // `benchmark --seed S --runs N` runs seeds S..S+N-1, so seeds can be run one at a time and still
