@@ -31,7 +31,10 @@ void ruin(Plan& plan, double max_fraction, Rng& rng, int max_targets) {
   std::sort(routed.begin(), routed.end());  // independent of the route order
   const NodeIndex centre = routed[rng.below(routed.size())];
   auto kind = rng.below(4);
-  if (kind == 0 && plan.route_size(plan.route_of(centre)) > max_targets) kind = 1;  // a string of it
+  // A string of the route instead of all of it: when it is longer than max_targets, and with one
+  // UAV, where clearing the route empties the plan (a restart from nothing that the chain's
+  // acceptance then almost never keeps; #16: ch150 FR = 2CD, 1 UAV, reaches its best sooner).
+  if (kind == 0 && (plan.num_routes() == 1 || plan.route_size(plan.route_of(centre)) > max_targets)) kind = 1;
   switch (kind) {
     case 0: {  // one whole route
       plan.clear_route(plan.route_of(centre));

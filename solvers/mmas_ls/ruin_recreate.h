@@ -13,7 +13,8 @@ using routes::Plan;
 
 // Removes targets from the plan to leave a local optimum: either the targets nearest to a random
 // served one (a spatial ruin of up to `max_fraction` of the served targets) or one whole route.
-// Never more than `max_targets` (a longer route is cut as a string instead of cleared).
+// Never more than `max_targets` (a longer route is cut as a string instead of cleared); with one
+// route, never the whole route (a string of it instead).
 void ruin(Plan& plan, double max_fraction, Rng& rng, int max_targets = std::numeric_limits<int>::max());
 // Puts unrouted targets back in random order, each at its cheapest feasible gap (randomised so that
 // the local search after a ruin does not just rebuild the same routes).

@@ -259,5 +259,31 @@ TEST(Ruin, RemovesTargetsAndRecreateKeepsFeasibility) {
   }
 }
 
+// With one UAV a ruin never clears the whole route (it would empty the plan); with several it
+// sometimes clears one (so the test sees the rule, not a ruin that never clears anything).
+TEST(Ruin, OneRouteIsNeverClearedSeveralSometimesAre) {
+  Rng rng(23);
+  int cleared_with_several = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int uavs = trial % 2 == 0 ? 1 : 3;
+    const Instance instance = random_instance(rng, 20, uavs, 2.0, true);
+    Plan plan = random_plan(instance, rng);
+    const int before = plan.covered();
+    if (before < 4) continue;
+    int empty_before = 0;
+    for (int r = 0; r < plan.num_routes(); ++r) empty_before += plan.route_size(r) == 0 ? 1 : 0;
+    ruin(plan, 0.3, rng);
+    int empty_after = 0;
+    for (int r = 0; r < plan.num_routes(); ++r) empty_after += plan.route_size(r) == 0 ? 1 : 0;
+    if (uavs == 1) {
+      EXPECT_GT(plan.covered(), 0) << "trial " << trial;
+    } else if (empty_after > empty_before) {
+      ++cleared_with_several;
+    }
+    expect_consistent(plan);
+  }
+  EXPECT_GT(cleared_with_several, 5);
+}
+
 }  // namespace
 }  // namespace uavcover::mmas_ls
