@@ -333,7 +333,9 @@ BenchmarkReport summarise_benchmark(const std::vector<BenchmarkRun>& runs) {
       if (slot == nullptr || *run.bound < *slot->bound) slot = &run;
     }
   }
-  const auto bks_text = [](const BenchmarkRun& run) { return run.bks ? std::to_string(*run.bks) : std::string(kNoBks); };
+  const auto bks_text = [](const BenchmarkRun& run) {
+    return run.bks ? std::to_string(*run.bks) : std::string(kNoBks);
+  };
   for (const auto& [order, run] : proof) {
     if (run->bks_proven) continue;
     report.newly_proven.push_back(run->instance + " " + std::to_string(run->score) + " (BKS " + bks_text(*run) + ")");
@@ -384,7 +386,9 @@ std::string benchmark_markdown(const BenchmarkReport& report, const std::string&
        report.violations);
   // A heuristic's bound is the trivial one (every reachable target): listing it per instance says nothing.
   if (is_exact_solver(solver)) {
-    if (!report.newly_proven.empty()) list("Proven optimal here, not marked proven in the BKS file", report.newly_proven);
+    if (!report.newly_proven.empty()) {
+      list("Proven optimal here, not marked proven in the BKS file", report.newly_proven);
+    }
     if (!report.open_bounds.empty()) list("Not proven: best score <= tightest bound", report.open_bounds);
   }
   if (!report.cut_short.empty()) list("Cut short by SIGINT (not results)", report.cut_short);

@@ -109,12 +109,12 @@ struct BenchmarkReport {
   // proven optimum below the BKS, which is the score of a known solution.
   std::vector<std::string> violations;
   std::vector<std::string> cut_short;  // "p2.2.a run 1": runs the stop flag (SIGINT) cut short
-  // Exact solvers: instances proven optimal here whose BKS the BKS file does not mark proven (new
-  // proofs), and instances left unproven with their tightest bound, so every bound is in report.md.
-  std::vector<std::string> newly_proven;
   // With several seeds: per seed, how many of its runs (of instances with a BKS) reach the BKS,
   // "seed 2: 381 of 387", so that a target per seed can be read off the report.
   std::vector<std::string> per_seed;
+  // Exact solvers: instances proven optimal here whose BKS the BKS file does not mark proven (new
+  // proofs), and instances left unproven with their tightest bound, so every bound is in report.md.
+  std::vector<std::string> newly_proven;
   std::vector<std::string> open_bounds;
 };
 

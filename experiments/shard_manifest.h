@@ -52,9 +52,9 @@ ShardFolder read_shard_folder(const std::string& folder);
 
 // Everything that keeps the folders from being one whole benchmark, one message per problem, each
 // naming the shard (i/N and folder) and, where there is one, the instance: failed runs, shards that
-// never finished or were interrupted, runs.csv rows missing or not given to the shard, shards missing or given twice,
-// and shards of different benchmarks (solver, sets, runs, first seed, time limit, solver parameters or shard count). Empty when the
-// folders hold the whole benchmark.
+// never finished or were interrupted, runs.csv rows missing or not given to the shard, shards
+// missing or given twice, and shards of different benchmarks (solver, sets, runs, first seed, time
+// limit, solver parameters or shard count). Empty when the folders hold the whole benchmark.
 std::vector<std::string> shard_completeness_problems(const std::vector<ShardFolder>& shards);
 
 }  // namespace uavcover

@@ -205,7 +205,8 @@ TEST(ShardManifest, ShardsWithDifferentSolverParametersAreRefused) {
   std::ofstream(path) << shard_manifest_json(second.manifest);
   EXPECT_EQ(read_shard_manifest(path).parameters, second.manifest.parameters);
   second.manifest.parameters = nullptr;
-  EXPECT_TRUE(shard_completeness_problems({first, second}).empty()) << joined(shard_completeness_problems({first, second}));
+  const auto problems = shard_completeness_problems({first, second});
+  EXPECT_TRUE(problems.empty()) << joined(problems);
 }
 
 TEST(ShardManifest, ShardsFromDifferentFirstSeedsAreRefused) {
