@@ -112,8 +112,9 @@ struct BenchmarkReport {
   // With several seeds: per seed, how many of its runs (of instances with a BKS) reach the BKS,
   // "seed 2: 381 of 387", so that a target per seed can be read off the report.
   std::vector<std::string> per_seed;
-  // Exact solvers: instances proven optimal here whose BKS the BKS file does not mark proven (new
-  // proofs), and instances left unproven with their tightest bound, so every bound is in report.md.
+  // Instances proven optimal here whose BKS the BKS file does not mark proven (new proofs), and
+  // instances left unproven with their tightest bound. Filled from every run's proof and bound;
+  // report.md prints them for exact solvers only (a heuristic's bound is the trivial one).
   std::vector<std::string> newly_proven;
   std::vector<std::string> open_bounds;
 };

@@ -70,16 +70,26 @@ std::vector<std::string> solver_names() {
   return names;
 }
 
-bool is_exact_solver(std::string_view name) {
+namespace {
+
+// The registry's entry called `name`, or null.
+const SolverEntry* find_solver_entry(std::string_view name) {
   for (const auto& entry : solver_registry()) {
-    if (entry.name == name) return entry.exact;
+    if (entry.name == name) return &entry;
   }
-  return false;
+  return nullptr;
+}
+
+}  // namespace
+
+bool is_exact_solver(std::string_view name) {
+  const SolverEntry* entry = find_solver_entry(name);
+  return entry != nullptr && entry->exact;
 }
 
 std::unique_ptr<Solver> make_solver(std::string_view name, const SolverOptions& options) {
-  for (const auto& entry : solver_registry()) {
-    if (entry.name == name) return std::make_unique<FleetCappedSolver>(entry.make(options));
+  if (const SolverEntry* entry = find_solver_entry(name)) {
+    return std::make_unique<FleetCappedSolver>(entry->make(options));
   }
   std::string known;
   for (const auto& entry : solver_registry()) known += (known.empty() ? "" : ", ") + entry.name;

@@ -270,14 +270,16 @@ TEST(Ruin, OneRouteIsNeverClearedSeveralSometimesAre) {
     Plan plan = random_plan(instance, rng);
     const int before = plan.covered();
     if (before < 4) continue;
-    int empty_before = 0;
-    for (int r = 0; r < plan.num_routes(); ++r) empty_before += plan.route_size(r) == 0 ? 1 : 0;
+    const auto empty_routes = [&plan] {
+      int empty = 0;
+      for (int r = 0; r < plan.num_routes(); ++r) empty += plan.route_size(r) == 0 ? 1 : 0;
+      return empty;
+    };
+    const int empty_before = empty_routes();
     ruin(plan, 0.3, rng);
-    int empty_after = 0;
-    for (int r = 0; r < plan.num_routes(); ++r) empty_after += plan.route_size(r) == 0 ? 1 : 0;
     if (uavs == 1) {
       EXPECT_GT(plan.covered(), 0) << "trial " << trial;
-    } else if (empty_after > empty_before) {
+    } else if (empty_routes() > empty_before) {
       ++cleared_with_several;
     }
     expect_consistent(plan);
