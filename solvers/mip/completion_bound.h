@@ -96,13 +96,19 @@ struct PathDirection {
 // value is an upper bound. A walk may revisit targets, so it relaxes the routes. Arcs shorter than
 // Δ would give free cycles: Δ is the shortest arc between targets (at least FR / max_buckets), and
 // a zero-bucket cycle that keeps gaining switches the bound off (infinite) rather than loop.
+//
+// With `two_cycle_free` the walks never turn straight back (i → j → i): the DP keeps per node and
+// bucket the best value and the best one whose first step goes elsewhere (Christofides, Mingozzi
+// and Toth's q-paths without 2-cycles), and a query may name the node the path came from. That
+// still relaxes every elementary path, but not the ng-paths pricing grows (one may turn back to a
+// target outside the neighbourhood it is in), so only route enumeration asks for it.
 class WalkBound {
  public:
   // Building it costs O(buckets × arcs) (2048 × a million arcs on 1 000 nodes): past `deadline`
   // (may be null) it gives up and is switched off, which prunes nothing and so stays valid.
   WalkBound(const TopFormulation& f, const std::vector<double>& profit, PathSide side = PathSide::from_start,
-            int max_buckets = 2048, const Deadline* deadline = nullptr)
-      : nodes_(f.end_node() + 1) {
+            int max_buckets = 2048, const Deadline* deadline = nullptr, bool two_cycle_free = false)
+      : nodes_(f.end_node() + 1), two_cycle_free_(two_cycle_free) {
     Distance shortest = std::numeric_limits<Distance>::infinity();
     for (const Arc& arc : f.arcs) {
       if (f.is_target(arc.tail) && f.is_target(arc.head) && arc.length > 0.0) shortest = std::min(shortest, arc.length);
@@ -110,8 +116,12 @@ class WalkBound {
     const Distance range = f.range_limit;
     width_ = std::isfinite(shortest) ? std::max(shortest, range / max_buckets) : std::max(range, 1e-9);
     buckets_ = static_cast<int>(std::floor(range / width_)) + 1;
-    constexpr double kNone = -std::numeric_limits<double>::infinity();
-    best_.assign(static_cast<std::size_t>(nodes_) * static_cast<std::size_t>(buckets_), kNone);
+    const std::size_t cells = static_cast<std::size_t>(nodes_) * static_cast<std::size_t>(buckets_);
+    best_.assign(cells, kNone);
+    if (two_cycle_free_) {
+      first_step_.assign(cells, -1);
+      other_.assign(cells, kNone);
+    }
     std::vector<int> rounded(f.arcs.size());
     for (std::size_t a = 0; a < f.arcs.size(); ++a) rounded[a] = static_cast<int>(std::floor(f.arcs[a].length / width_));
     // The walk continues from v over its arcs out (towards the end) or in (back to the start).
@@ -128,23 +138,44 @@ class WalkBound {
         bool changed = false;
         for (int v = 0; v < nodes_; ++v) {
           if (v == goal) continue;
+          // The best value and its first step; the best value with another first step.
           double value = kNone;
+          int step = -1;
+          double other = kNone;
           for (int a : direction.arcs_on[static_cast<std::size_t>(v)]) {
             const int left = b - rounded[static_cast<std::size_t>(a)];
             if (left < 0) continue;
             const Arc& arc = f.arcs[static_cast<std::size_t>(a)];
             const int next = direction.next(arc);
+            double candidate = kNone;
             if (next == goal) {
-              value = std::max(value, 0.0);
+              candidate = 0.0;
             } else {
-              const double rest = at(next, left);
-              if (rest > kNone) value = std::max(value, profit[static_cast<std::size_t>(next)] + rest);
+              const double rest = at(next, left, v);
+              if (rest > kNone) candidate = profit[static_cast<std::size_t>(next)] + rest;
+            }
+            if (candidate > value) {
+              if (step != next) other = value;
+              value = candidate;
+              step = next;
+            } else if (next != step && candidate > other) {
+              other = candidate;
             }
           }
-          double& slot = best_[static_cast<std::size_t>(v) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b)];
-          if (value > slot + 1e-12) {
-            slot = value;
+          const std::size_t cell = static_cast<std::size_t>(v) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b);
+          if (value > best_[cell] + 1e-12) {
+            best_[cell] = value;
             changed = true;
+          }
+          if (two_cycle_free_) {
+            if (step != first_step_[cell]) {
+              first_step_[cell] = step;
+              changed = true;
+            }
+            if (other > other_[cell] + 1e-12) {
+              other_[cell] = other;
+              changed = true;
+            }
           }
         }
         if (!changed) break;
@@ -158,24 +189,32 @@ class WalkBound {
 
   // Upper bound on the reduced profit still to collect beyond `node` (its own profit excluded)
   // with `left` length to fly (-infinity: the depot cannot be reached; +infinity when the bound
-  // is switched off).
-  double operator()(int node, Distance left) const {
+  // is switched off). With two_cycle_free, a walk from `node` never steps straight to `from` (the
+  // node the path came from; -1: none).
+  double operator()(int node, Distance left, int from = -1) const {
     if (!usable_) return std::numeric_limits<double>::infinity();
     if (left < 0.0) return -std::numeric_limits<double>::infinity();
     const int b = std::min(buckets_ - 1, static_cast<int>(std::floor(left / width_)));
-    return at(node, b);
+    return at(node, b, from);
   }
 
  private:
-  double at(int node, int b) const {
-    return best_[static_cast<std::size_t>(node) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b)];
+  static constexpr double kNone = -std::numeric_limits<double>::infinity();
+
+  double at(int node, int b, int from) const {
+    const std::size_t cell = static_cast<std::size_t>(node) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b);
+    if (two_cycle_free_ && from >= 0 && first_step_[cell] == from) return other_[cell];
+    return best_[cell];
   }
 
   int nodes_;
+  bool two_cycle_free_;
   Distance width_ = 1.0;
   int buckets_ = 1;
   bool usable_ = true;
   std::vector<double> best_;
+  std::vector<int> first_step_;  // two_cycle_free: the first step of best_'s walk (-1: none)
+  std::vector<double> other_;    // two_cycle_free: the best walk whose first step is another node
 };
 
 // The smaller of the two bounds above, for a path at `node` that has flown `flown` (from the start
@@ -183,11 +222,14 @@ class WalkBound {
 class ProspectBound {
  public:
   ProspectBound(const TopFormulation& f, const std::vector<double>& profit, const std::vector<char>& candidate,
-                PathSide side = PathSide::from_start, const Deadline* deadline = nullptr)
-      : range_limit_(f.range_limit), knapsack_(f, profit, candidate), walk_(f, profit, side, 2048, deadline) {}
-  double operator()(int node, Distance flown) const {
+                PathSide side = PathSide::from_start, const Deadline* deadline = nullptr, bool two_cycle_free = false)
+      : range_limit_(f.range_limit),
+        knapsack_(f, profit, candidate),
+        walk_(f, profit, side, 2048, deadline, two_cycle_free) {}
+  // `from`: the node the path came from, which a two-cycle-free walk does not step back to.
+  double operator()(int node, Distance flown, int from = -1) const {
     const Distance left = range_limit_ - flown;
-    return std::min(knapsack_(left), walk_(node, left));
+    return std::min(knapsack_(left), walk_(node, left, from));
   }
 
  private:

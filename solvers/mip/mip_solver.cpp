@@ -291,11 +291,14 @@ std::optional<ScoreEnumerationReport> ProofPipeline::score_enumeration() {
     state_.score_cap = state_.incumbent_score;  // proven: nothing reaches the next score step
     return report;
   }
-  // A better solution than the start (its routes were enumerated, so they fit the range).
+  // A better solution than the start (its routes were enumerated, so they fit the range), and an
+  // optimal one: every solution scoring at least the target has all its routes in the listing, so
+  // none scores more than the packing's optimum.
   std::vector<double> better;
   if (mip::encode_solution(f_, instance_, mip::global_routes(f_, packing.routes), better)) {
     state_.incumbent = std::move(better);
     state_.incumbent_score = score_of(f_, state_.incumbent);
+    state_.score_cap = std::min(state_.score_cap, std::max(state_.incumbent_score, packing.best_score));
     report.better_start = Objective{state_.incumbent_score, distance_of(f_, state_.incumbent.data())};
   }
   return report;

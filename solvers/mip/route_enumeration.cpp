@@ -1,6 +1,7 @@
 #include "solvers/mip/route_enumeration.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -13,67 +14,113 @@
 namespace uavcover::mip {
 namespace {
 
-using TargetSet = std::uint64_t;
-constexpr int kMaxTargets = 63;
 constexpr long long kLabelsPerCheck = 4096;
+
+// A set of local targets, bit (t − 1) mod 64 of word (t − 1) / 64 for target t. The width is a
+// template parameter so that each instance pays only for the words it needs (one up to 64
+// targets) and every set operation stays a few word operations in the labelling's inner loop.
+template <int Words>
+struct TargetSet {
+  std::array<std::uint64_t, Words> words{};
+
+  static TargetSet of(int target) {
+    TargetSet set;
+    set.words[static_cast<std::size_t>((target - 1) / 64)] = std::uint64_t{1} << ((target - 1) % 64);
+    return set;
+  }
+  bool has(int target) const {
+    return ((words[static_cast<std::size_t>((target - 1) / 64)] >> ((target - 1) % 64)) & 1U) != 0;
+  }
+  bool meets(const TargetSet& other) const {
+    for (int k = 0; k < Words; ++k) {
+      if ((words[static_cast<std::size_t>(k)] & other.words[static_cast<std::size_t>(k)]) != 0) return true;
+    }
+    return false;
+  }
+  TargetSet operator|(const TargetSet& other) const {
+    TargetSet set;
+    for (int k = 0; k < Words; ++k) {
+      set.words[static_cast<std::size_t>(k)] = words[static_cast<std::size_t>(k)] | other.words[static_cast<std::size_t>(k)];
+    }
+    return set;
+  }
+  bool operator==(const TargetSet&) const = default;
+  std::size_t hash() const {
+    std::uint64_t h = 0;
+    for (const std::uint64_t word : words) h = (h ^ word) * 0x9E3779B97F4A7C15ULL;
+    return static_cast<std::size_t>(h ^ (h >> 29));
+  }
+};
+
+template <int Words>
+struct TargetSetHash {
+  std::size_t operator()(const TargetSet<Words>& set) const { return set.hash(); }
+};
 
 // A path grown from one depot: from the start (`node` is its last target) or back from the end
 // (`node` is its first target); `parent` is the path it grew from, towards its depot.
+template <int Words>
 struct HalfPath {
   int node = 0;
   int parent = -1;
-  TargetSet visited = 0;
+  TargetSet<Words> visited;
   Distance length = 0.0;
   double profit = 0.0;  // reduced profit Σ (p_i − π_i) of its targets
 };
 
+template <int Words>
 struct SetAndNode {
-  TargetSet visited;
+  TargetSet<Words> visited;
   int node;
   bool operator==(const SetAndNode&) const = default;
 };
+template <int Words>
 struct SetAndNodeHash {
-  std::size_t operator()(const SetAndNode& key) const {
-    return std::hash<TargetSet>{}(key.visited * 0x9E3779B97F4A7C15ULL + static_cast<TargetSet>(key.node));
+  std::size_t operator()(const SetAndNode<Words>& key) const {
+    return key.visited.hash() * 0x9E3779B97F4A7C15ULL + static_cast<std::size_t>(key.node);
   }
 };
-
-TargetSet bit(int target) { return TargetSet{1} << (target - 1); }
 
 // Every elementary path from one depot at most `half` long that can still be completed into a
 // route of reduced profit >= threshold (by the prospect bound), the shortest per (target set,
 // end target); index 0 is the depot itself. Grown level by level (a level = paths through the
 // same number of targets), as the reduced profit depends on the set alone.
+template <int Words>
 struct HalfPaths {
-  std::vector<HalfPath> paths;
+  std::vector<HalfPath<Words>> paths;
   const char* stopped_by = "";  // "", "labels" or "time"
 };
 
-HalfPaths grow_half_paths(const TopFormulation& f, PathSide side, const RoutePrices& prices, double threshold,
+template <int Words>
+HalfPaths<Words> grow_half_paths(const TopFormulation& f, PathSide side, const RoutePrices& prices, double threshold,
                           Distance half, long long label_limit, const Deadline& deadline) {
   const std::vector<double>& profit = prices.profit;
   const PathDirection direction(f, side);
   const auto& to_other_depot = direction.to_other_depot;
-  const ProspectBound prospect(f, profit, std::vector<char>(static_cast<std::size_t>(f.end_node() + 1), 1), side, &deadline);
-  HalfPaths result;
-  std::vector<HalfPath>& paths = result.paths;
-  paths.push_back(HalfPath{direction.depot, -1, 0, 0.0, 0.0});
+  // Only elementary paths are listed, so the walks of the prospect bound may skip 2-cycles.
+  const ProspectBound prospect(f, profit, std::vector<char>(static_cast<std::size_t>(f.end_node() + 1), 1), side,
+                               &deadline, /*two_cycle_free=*/true);
+  HalfPaths<Words> result;
+  std::vector<HalfPath<Words>>& paths = result.paths;
+  paths.push_back(HalfPath<Words>{direction.depot, -1, {}, 0.0, 0.0});
   std::vector<int> level{0};
   while (!level.empty()) {
-    std::unordered_map<SetAndNode, int, SetAndNodeHash> next_level;
+    std::unordered_map<SetAndNode<Words>, int, SetAndNodeHash<Words>> next_level;
     for (const int index : level) {
-      const HalfPath here = paths[static_cast<std::size_t>(index)];
+      const HalfPath<Words> here = paths[static_cast<std::size_t>(index)];
       for (const int arc_index : direction.arcs_on[static_cast<std::size_t>(here.node)]) {
         const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
         const int next = direction.next(arc);
-        if (next == direction.other_depot || (here.visited & bit(next)) != 0) continue;
+        if (next == direction.other_depot || here.visited.has(next)) continue;
         const Distance length = here.length + arc.length;
         if (length > half || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
         const double collected = here.profit + profit[static_cast<std::size_t>(next)];
         const Distance at_least = length + to_other_depot[static_cast<std::size_t>(next)];
-        if (collected + prospect(next, length) - prices.length_weight * at_least - prices.fleet < threshold) continue;
-        const HalfPath grown{next, index, here.visited | bit(next), length, collected};
-        auto [it, inserted] = next_level.try_emplace(SetAndNode{grown.visited, next}, static_cast<int>(paths.size()));
+        if (collected + prospect(next, length, here.node) - prices.length_weight * at_least - prices.fleet < threshold) {
+          continue;
+        }
+        const HalfPath<Words> grown{next, index, here.visited | TargetSet<Words>::of(next), length, collected};
+        auto [it, inserted] = next_level.try_emplace(SetAndNode<Words>{grown.visited, next}, static_cast<int>(paths.size()));
         if (inserted) {
           paths.push_back(grown);
           if (static_cast<long long>(paths.size()) > label_limit) {
@@ -104,26 +151,12 @@ struct Joined {
   int to_end;
 };
 
-}  // namespace
-
-nlohmann::json RoutePacking::to_json() const {
-  return {{"complete", complete},           {"target", target},
-          {"found", found},                 {"best_score", best_score},
-          {"total_distance", total_distance}, {"threshold", threshold},
-          {"labels", labels},               {"routes_enumerated", routes_enumerated},
-          {"nodes", nodes},                 {"stopped_by", stopped_by},
-          {"time_s", time_s}};
-}
-
-RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& prices, double threshold,
-                                  const EnumerationOptions& options, const Deadline& deadline) {
+// enumerate_routes for instances of at most 64·Words targets.
+template <int Words>
+RouteEnumeration enumerate_with(const TopFormulation& f, const RoutePrices& prices, double threshold,
+                                const EnumerationOptions& options, const Deadline& deadline) {
   RouteEnumeration result;
-  const int targets = f.num_targets();
   const int end = f.end_node();
-  if (targets > kMaxTargets || prices.profit.size() != static_cast<std::size_t>(end + 1)) {
-    result.stopped_by = "targets";
-    return result;
-  }
   const double mu = prices.fleet;
   const double weight = prices.length_weight;
   const auto stop = [&](const char* reason) {
@@ -137,11 +170,12 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& pr
   // long (routes that end before the middle close straight from a start path). Growing halves
   // only keeps the number of partial paths near the square root of growing whole routes.
   const Distance half = 0.5 * f.range_limit;
-  const HalfPaths starts = grow_half_paths(f, PathSide::from_start, prices, threshold, half, options.label_limit, deadline);
+  const HalfPaths<Words> starts =
+      grow_half_paths<Words>(f, PathSide::from_start, prices, threshold, half, options.label_limit, deadline);
   result.labels = static_cast<long long>(starts.paths.size());
   if (*starts.stopped_by != '\0') return stop(starts.stopped_by);
-  const HalfPaths ends = grow_half_paths(f, PathSide::to_end, prices, threshold, half,
-                                         options.label_limit - result.labels, deadline);
+  const HalfPaths<Words> ends = grow_half_paths<Words>(f, PathSide::to_end, prices, threshold, half,
+                                                options.label_limit - result.labels, deadline);
   result.labels += static_cast<long long>(ends.paths.size());
   if (*ends.stopped_by != '\0') return stop(ends.stopped_by);
   // Per first target, the paths to the end by decreasing net profit (reduced profit less the
@@ -152,15 +186,15 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& pr
     const auto net = [&](int k) { return ends.paths[static_cast<std::size_t>(k)].profit - weight * ends.paths[static_cast<std::size_t>(k)].length; };
     std::stable_sort(list.begin(), list.end(), [&](int a, int b) { return net(a) > net(b); });
   }
-  std::unordered_map<TargetSet, Joined> shortest_route;
-  const auto keep = [&](TargetSet visited, Joined joined) {
+  std::unordered_map<TargetSet<Words>, Joined, TargetSetHash<Words>> shortest_route;
+  const auto keep = [&](const TargetSet<Words>& visited, Joined joined) {
     auto [it, inserted] = shortest_route.try_emplace(visited, joined);
     if (!inserted && joined.length < it->second.length) it->second = joined;
     return static_cast<long long>(shortest_route.size()) <= options.route_limit;
   };
   long long joins = 0;
   for (std::size_t s_index = 0; s_index < starts.paths.size(); ++s_index) {
-    const HalfPath& head = starts.paths[s_index];
+    const HalfPath<Words>& head = starts.paths[s_index];
     for (const int arc_index : f.arcs_out[static_cast<std::size_t>(head.node)]) {
       const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
       const Distance length = head.length + arc.length;
@@ -172,13 +206,13 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& pr
         continue;
       }
       // Within the first half, the start path grown by this arc is a start path of its own.
-      if ((head.visited & bit(arc.head)) != 0 || length <= half) continue;
+      if (head.visited.has(arc.head) || length <= half) continue;
       const double needed = threshold + mu + weight * length - head.profit;
       for (const int e_index : ends_at[static_cast<std::size_t>(arc.head)]) {
-        const HalfPath& tail = ends.paths[static_cast<std::size_t>(e_index)];
+        const HalfPath<Words>& tail = ends.paths[static_cast<std::size_t>(e_index)];
         if (tail.profit - weight * tail.length < needed) break;
         if (++joins % kLabelsPerCheck == 0 && deadline.expired()) return stop("time");
-        if ((tail.visited & head.visited) != 0 || length + tail.length > f.range_limit) continue;
+        if (tail.visited.meets(head.visited) || length + tail.length > f.range_limit) continue;
         if (!keep(head.visited | tail.visited, Joined{length + tail.length, static_cast<int>(s_index), e_index})) {
           return stop("routes");
         }
@@ -187,12 +221,37 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& pr
   }
   result.routes.reserve(shortest_route.size());
   for (const auto& [visited, joined] : shortest_route) {
-    result.routes.push_back(
-        EnumeratedRoute{visited, joined.length, joined_route(starts.paths, joined.from_start, ends.paths, joined.to_end)});
+    result.routes.push_back(EnumeratedRoute{{visited.words.begin(), visited.words.end()}, joined.length,
+                                            joined_route(starts.paths, joined.from_start, ends.paths, joined.to_end)});
   }
   std::sort(result.routes.begin(), result.routes.end(), [](const auto& a, const auto& b) { return a.targets < b.targets; });
   result.complete = true;
   return result;
+}
+
+}  // namespace
+
+nlohmann::json RoutePacking::to_json() const {
+  return {{"complete", complete},           {"target", target},
+          {"found", found},                 {"best_score", best_score},
+          {"total_distance", total_distance}, {"threshold", threshold},
+          {"labels", labels},               {"routes_enumerated", routes_enumerated},
+          {"nodes", nodes},                 {"stopped_by", stopped_by},
+          {"time_s", time_s}};
+}
+
+RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& prices, double threshold,
+                                  const EnumerationOptions& options, const Deadline& deadline) {
+  const int targets = f.num_targets();
+  if (prices.profit.size() == static_cast<std::size_t>(f.end_node() + 1)) {
+    if (targets <= 64) return enumerate_with<1>(f, prices, threshold, options, deadline);
+    if (targets <= 128) return enumerate_with<2>(f, prices, threshold, options, deadline);
+    if (targets <= 192) return enumerate_with<3>(f, prices, threshold, options, deadline);
+    if (targets <= kMaxEnumerationTargets) return enumerate_with<4>(f, prices, threshold, options, deadline);
+  }
+  RouteEnumeration none;
+  none.stopped_by = "targets";
+  return none;
 }
 
 double score_threshold(const ScoreBound& score_bound, Score target) {
@@ -253,7 +312,7 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RoutePrices& 
     std::vector<int> rows;
     double score = 0.0;
     for (int t = 1; t <= targets; ++t) {
-      if ((column.targets & bit(t)) == 0) continue;
+      if (((column.targets[static_cast<std::size_t>((t - 1) / 64)] >> ((t - 1) % 64)) & 1U) == 0) continue;
       rows.push_back(t - 1);
       score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
     }

@@ -31,9 +31,14 @@ struct EnumerationOptions {
   Distance known_distance = std::numeric_limits<Distance>::infinity();
 };
 
-// An enumerated route: the shortest per target set (bit t−1 = local target t).
+// The most reachable targets route enumeration handles: a target set is a bit mask of at most
+// four 64-bit words (ch150's 149 targets take three).
+inline constexpr int kMaxEnumerationTargets = 256;
+
+// An enumerated route: the shortest per target set (local target t is bit (t − 1) mod 64 of word
+// (t − 1) / 64; as many words as the instance's targets need).
 struct EnumeratedRoute {
-  std::uint64_t targets = 0;
+  std::vector<std::uint64_t> targets;
   Distance length = 0.0;
   std::vector<int> route;  // local numbering, depots excluded
 };
@@ -46,7 +51,7 @@ struct RouteEnumeration {
 };
 
 // Every elementary route whose reduced profit under `prices` is at least `threshold`. Needs at most
-// 63 targets.
+// kMaxEnumerationTargets targets.
 RouteEnumeration enumerate_routes(const TopFormulation& formulation, const RoutePrices& prices, double threshold,
                                   const EnumerationOptions& options, const Deadline& deadline);
 
@@ -83,7 +88,7 @@ double score_threshold(const ScoreBound& score_bound, Score target);
 double distance_threshold(const DistanceBound& distance_bound, Distance distance_limit);
 
 // With a score bound's dual point and score_threshold: needs a finite `bound` (with its duals) and
-// at most 63 targets (a target set is a 64-bit mask).
+// at most kMaxEnumerationTargets targets.
 RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const ScoreBound& bound,
                                     Score target, PackingGoal goal, const EnumerationOptions& options,
                                     const Deadline& deadline);

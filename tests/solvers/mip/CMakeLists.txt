@@ -17,3 +17,7 @@ uavcover_add_test(test_mip_memory
 uavcover_add_test(test_orienteering
   SOURCES test_orienteering.cpp
   DEPENDS uavcover_solvers uavcover_validation)
+# The completion bounds route pricing and enumeration prune with.
+uavcover_add_test(test_completion_bound
+  SOURCES test_completion_bound.cpp
+  DEPENDS uavcover_solvers)

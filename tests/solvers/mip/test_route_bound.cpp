@@ -170,6 +170,13 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
     EXPECT_TRUE(at_optimum.found) << "trial " << trial;
     EXPECT_EQ(at_optimum.best_score, best) << "trial " << trial;
     EXPECT_EQ(validated_score(instance, formulation, at_optimum.routes), best) << "trial " << trial;
+    // Asked for one less: every solution scoring at least that has all its routes listed, so the
+    // packing found is still an optimum (the proof pipeline takes it as proven).
+    if (best >= 1) {
+      const mip::RoutePacking below = mip::pack_enumerated_routes(formulation, bound, best - 1, mip::PackingGoal::most_score, {}, Deadline());
+      ASSERT_TRUE(below.complete && below.found) << "trial " << trial << ": " << below.stopped_by;
+      EXPECT_EQ(below.best_score, best) << "trial " << trial;
+    }
     // The shortest packing at the optimal score is the oracle's shortest optimal solution.
     const mip::RoutePacking shortest =
         mip::pack_enumerated_routes(formulation, bound, best, mip::PackingGoal::least_distance, {}, Deadline());
@@ -187,23 +194,38 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
   EXPECT_GE(gaps, 20);
 }
 
+// A set of local targets as enumerate_routes spells it: bit (t − 1) mod 64 of word (t − 1) / 64.
+using WordSet = std::vector<std::uint64_t>;
+
+WordSet word_set(const mip::TopFormulation& f, const std::vector<int>& targets) {
+  WordSet set(static_cast<std::size_t>((f.num_targets() + 63) / 64), 0);
+  for (const int t : targets) set[static_cast<std::size_t>((t - 1) / 64)] |= std::uint64_t{1} << ((t - 1) % 64);
+  return set;
+}
+
 // Every elementary route with reduced profit >= threshold, the shortest per target set, by trying
-// every ordering of every target set on the instance's own matrix.
-std::map<std::uint64_t, Distance> brute_force_routes(const Instance& instance, const mip::TopFormulation& f,
-                                                     const mip::RoutePrices& prices, double threshold) {
-  const int targets = f.num_targets();
+// every ordering of every target set on the instance's own matrix. Only sets of `live` targets
+// (every target when empty) are tried: the caller prices the others out of every such route.
+std::map<WordSet, Distance> brute_force_routes(const Instance& instance, const mip::TopFormulation& f,
+                                               const mip::RoutePrices& prices, double threshold,
+                                               std::vector<int> live = {}) {
+  if (live.empty()) {
+    for (int t = 1; t <= f.num_targets(); ++t) live.push_back(t);
+  }
   const auto d = [&](int a, int b) { return instance.distance(f.node_of[static_cast<std::size_t>(a)], f.node_of[static_cast<std::size_t>(b)]); };
-  std::map<std::uint64_t, Distance> best;
-  for (std::uint64_t set = 1; set < (std::uint64_t{1} << targets); ++set) {
+  std::map<WordSet, Distance> best;
+  for (std::uint64_t subset = 1; subset < (std::uint64_t{1} << live.size()); ++subset) {
     std::vector<int> order;
     double collected = -prices.fleet;
-    for (int t = 1; t <= targets; ++t) {
-      if ((set >> (t - 1)) & 1U) {
-        order.push_back(t);
-        collected += prices.profit[static_cast<std::size_t>(t)];
+    for (std::size_t k = 0; k < live.size(); ++k) {
+      if ((subset >> k) & 1U) {
+        order.push_back(live[k]);
+        collected += prices.profit[static_cast<std::size_t>(live[k])];
       }
     }
     if (collected < threshold) continue;  // the length only lowers it
+    std::sort(order.begin(), order.end());
+    const WordSet set = word_set(f, order);
     do {
       Distance length = d(0, order.front()) + d(order.back(), f.end_node());
       for (std::size_t k = 1; k < order.size(); ++k) length += d(order[k - 1], order[k]);
@@ -213,6 +235,31 @@ std::map<std::uint64_t, Distance> brute_force_routes(const Instance& instance, c
     } while (std::next_permutation(order.begin(), order.end()));
   }
   return best;
+}
+
+// The listing is exactly `expected`: each route once, at the shortest length of its set, and the
+// route itself visits exactly its set, once each, and is as long as claimed.
+void expect_listing(const Instance& instance, const mip::TopFormulation& f, const mip::RouteEnumeration& got,
+                    const std::map<WordSet, Distance>& expected, int trial) {
+  ASSERT_TRUE(got.complete) << "trial " << trial << ": " << got.stopped_by;
+  ASSERT_EQ(got.routes.size(), expected.size()) << "trial " << trial;
+  for (const mip::EnumeratedRoute& route : got.routes) {
+    const auto it = expected.find(route.targets);
+    ASSERT_NE(it, expected.end()) << "trial " << trial << ": a route below the threshold or out of range";
+    EXPECT_NEAR(route.length, it->second, 1e-9) << "trial " << trial;
+    std::vector<int> visited = route.route;
+    std::sort(visited.begin(), visited.end());
+    EXPECT_EQ(std::adjacent_find(visited.begin(), visited.end()), visited.end()) << "trial " << trial;
+    EXPECT_EQ(word_set(f, visited), route.targets) << "trial " << trial;
+    Distance length = 0.0;
+    int at = 0;
+    for (const int t : route.route) {
+      length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(t)]);
+      at = t;
+    }
+    length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(f.end_node())]);
+    EXPECT_NEAR(length, route.length, 1e-9) << "trial " << trial;
+  }
 }
 
 // An asymmetric matrix that breaks the triangle inequality: Euclidean lengths stretched at random.
@@ -332,30 +379,60 @@ TEST(RouteEnumeration, ListsExactlyTheRoutesAboveTheThresholdShortestPerSet) {
     prices.fleet = rng.uniform() * 3.0;
     const double threshold = by_length ? f.range_limit * (-0.6 + 0.5 * rng.uniform()) : -4.0 + 6.0 * rng.uniform();
     const auto expected = brute_force_routes(instance, f, prices, threshold);
-    const mip::RouteEnumeration got = mip::enumerate_routes(f, prices, threshold, {}, Deadline());
-    ASSERT_TRUE(got.complete) << "trial " << trial << ": " << got.stopped_by;
-    ASSERT_EQ(got.routes.size(), expected.size()) << "trial " << trial;
-    for (const mip::EnumeratedRoute& route : got.routes) {
-      const auto it = expected.find(route.targets);
-      ASSERT_NE(it, expected.end()) << "trial " << trial << ": a route below the threshold or out of range";
-      EXPECT_NEAR(route.length, it->second, 1e-9) << "trial " << trial;
-      // The route itself visits exactly its set, once each, and is as long as claimed.
-      std::uint64_t seen = 0;
-      Distance length = 0.0;
-      int at = 0;
-      for (const int t : route.route) {
-        EXPECT_EQ(seen & (std::uint64_t{1} << (t - 1)), 0U) << "trial " << trial;
-        seen |= std::uint64_t{1} << (t - 1);
-        length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(t)]);
-        at = t;
-      }
-      length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(f.end_node())]);
-      EXPECT_EQ(seen, route.targets) << "trial " << trial;
-      EXPECT_NEAR(length, route.length, 1e-9) << "trial " << trial;
-    }
+    expect_listing(instance, f, mip::enumerate_routes(f, prices, threshold, {}, Deadline()), expected, trial);
     listed += static_cast<long long>(expected.size());
   }
   EXPECT_GE(listed, 200);  // the draws must leave routes to list
+}
+
+TEST(RouteEnumeration, ListsRoutesOnInstancesOfMoreThanOneWordOfTargets) {
+  // 65–256 targets take two to four words per target set. A handful of live targets, spread over
+  // every word, can pay for a route; every other target costs far more than any route collects,
+  // so the brute force over the live ones knows the whole listing.
+  Rng rng(91);
+  long long listed = 0;
+  int trial = 0;
+  for (const int size : {65, 128, 129, 190, 256}) {
+    for (int draw = 0; draw < 2; ++draw, ++trial) {
+      testing::TinySpec spec = random_spec(rng, size);
+      spec.range = draw % 2 == 0 ? 30.0 : 12.0;  // every target reachable, or only some
+      const Instance instance = make_instance(spec);
+      const mip::TopFormulation f = mip::build_formulation(instance);
+      const int targets = f.num_targets();
+      if (targets <= 64) continue;
+      std::vector<int> live;
+      for (int k = 0; k < 7; ++k) live.push_back(1 + static_cast<int>(rng.below(static_cast<std::uint64_t>(targets))));
+      live.push_back(targets);  // the last bit of the last word
+      std::sort(live.begin(), live.end());
+      live.erase(std::unique(live.begin(), live.end()), live.end());
+      mip::RoutePrices prices;
+      prices.profit.assign(static_cast<std::size_t>(f.end_node() + 1), -1e6);
+      for (const int t : live) {
+        prices.profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) * rng.uniform();
+      }
+      prices.fleet = rng.uniform();
+      const double threshold = -3.0 + 4.0 * rng.uniform();
+      const auto expected = brute_force_routes(instance, f, prices, threshold, live);
+      expect_listing(instance, f, mip::enumerate_routes(f, prices, threshold, {}, Deadline()), expected, trial);
+      listed += static_cast<long long>(expected.size());
+    }
+  }
+  EXPECT_GE(listed, 200);  // the draws must leave routes to list
+}
+
+TEST(RouteEnumeration, RefusesMoreTargetsThanItsWidestSet) {
+  Rng rng(92);
+  testing::TinySpec spec = random_spec(rng, mip::kMaxEnumerationTargets + 1);
+  spec.range = 1e3;  // every target reachable
+  const Instance instance = make_instance(spec);
+  const mip::TopFormulation f = mip::build_formulation(instance);
+  ASSERT_GT(f.num_targets(), mip::kMaxEnumerationTargets);
+  mip::RoutePrices prices;
+  prices.profit.assign(static_cast<std::size_t>(f.end_node() + 1), 1.0);
+  const mip::RouteEnumeration got = mip::enumerate_routes(f, prices, 0.0, {}, Deadline());
+  EXPECT_FALSE(got.complete);
+  EXPECT_STREQ(got.stopped_by, "targets");
+  EXPECT_TRUE(got.routes.empty());
 }
 
 TEST(RouteEnumeration, GivesUpWithoutClaimingAnything) {
