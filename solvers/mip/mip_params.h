@@ -22,6 +22,9 @@ struct MipParams {
   // When the route bound leaves a gap: enumerate the routes a better solution would need and pack
   // them exactly (route_enumeration.h); the same share of the time left.
   bool route_enumeration = true;
+  // Partial paths route enumeration may grow before it gives up: 24 + 8·⌈targets/64⌉ bytes each,
+  // about 170 MB at the default on 150 targets (docs/mip.md).
+  int enumeration_labels = 3'000'000;
   // One UAV on a symmetric closed tour: solve both phases on the orienteering edge model
   // (orienteering.h) instead of the route stages and the arc model.
   bool orienteering_model = true;
@@ -66,6 +69,10 @@ struct MipParams {
         param::declare("route_enumeration", &P::route_enumeration)
             .with_flag("--no-route-enumeration")
             .with_help("no route enumeration when the route bound leaves a gap"),
+        param::declare("enumeration_labels", &P::enumeration_labels)
+            .with_flag("--enumeration-labels")
+            .with_help("partial paths route enumeration may grow before it gives up")
+            .at_least(1),
         param::declare("orienteering_model", &P::orienteering_model)
             .with_flag("--no-orienteering-model")
             .with_help("no orienteering edge model for one UAV (route stages and arc model instead)"),

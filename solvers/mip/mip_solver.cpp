@@ -189,6 +189,11 @@ class ProofPipeline {
     return mip::local_routes(f_, instance_, mip::decode_solution(f_, state_.incumbent.data()));
   }
   Deadline stage_deadline() const { return share_of_time_left(context_.deadline, params_.route_bound_share); }
+  mip::EnumerationOptions enumeration_options() const {
+    mip::EnumerationOptions options;
+    options.label_limit = params_.enumeration_labels;
+    return options;
+  }
   void prove_distance(std::vector<double> solution, long long nodes, double time_s, const char* method);
   void accept_packing(const mip::RoutePacking& packing, Distance limit, double time_s);
   PhaseSetup phase_setup();
@@ -283,7 +288,7 @@ std::optional<ScoreEnumerationReport> ProofPipeline::score_enumeration() {
   }
   ScoreEnumerationReport report;
   report.packing = mip::pack_enumerated_routes(f_, *state_.route_bound, state_.incumbent_score + granularity_,
-                                               mip::PackingGoal::most_score, mip::EnumerationOptions{},
+                                               mip::PackingGoal::most_score, enumeration_options(),
                                                stage_deadline());
   const mip::RoutePacking& packing = report.packing;
   if (!packing.complete) return report;
@@ -424,7 +429,7 @@ std::optional<DistanceEnumerationReport> ProofPipeline::distance_enumeration(
     // Its threshold weighs the distance, so it usually leaves far fewer routes than the score
     // bound's (p3.3.r: 2 231 against 140 215), which is tried only when this one has no bound.
     report.from_distance_bound = true;
-    mip::EnumerationOptions options;
+    mip::EnumerationOptions options = enumeration_options();
     options.known_distance = incumbent;
     report.packing = mip::pack_enumerated_routes(f_, lower->bound.prices(f_), mip::distance_threshold(lower->bound, incumbent),
                                                  state_.incumbent_score, mip::PackingGoal::least_distance, options,
@@ -442,7 +447,7 @@ std::optional<DistanceEnumerationReport> ProofPipeline::distance_enumeration(
     if (std::isfinite(report.converged->bound)) state_.route_bound = report.converged;
   }
   report.packing = mip::pack_enumerated_routes(f_, *state_.route_bound, state_.incumbent_score,
-                                               mip::PackingGoal::least_distance, mip::EnumerationOptions{},
+                                               mip::PackingGoal::least_distance, enumeration_options(),
                                                stage_deadline());
   accept_packing(report.packing, incumbent, report.packing.time_s);
   return report;

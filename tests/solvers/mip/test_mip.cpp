@@ -271,6 +271,30 @@ TEST(Mip, ReportsDetails) {
   EXPECT_EQ(with_routes.stats.bound, result.stats.bound);
 }
 
+TEST(Mip, EnumerationStarvedOfPartialPathsGivesUpAndBranchAndCutStillProves) {
+  // With room for one partial path, every enumeration that runs gives up ("labels") and claims
+  // nothing; the run is still proven optimal, in both phases, by branch-and-cut.
+  MipParams starved;
+  starved.enumeration_labels = 1;
+  starved.orienteering_model = false;  // keep the route stages for one UAV too
+  Rng rng(515);
+  int gave_up = 0;
+  for (int trial = 0; trial < 16; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 5 + static_cast<int>(rng.below(5))));
+    const SolveResult result = run(make_mip_solver(starved, mip_warm_start(starved)), instance);
+    for (const char* key : {"route_enumeration", "distance_bound_enumeration", "distance_enumeration"}) {
+      if (!result.stats.details.contains(key)) continue;
+      EXPECT_FALSE(result.stats.details[key].value("complete", true)) << "trial " << trial << " " << key;
+      EXPECT_EQ(result.stats.details[key].value("stopped_by", std::string()), "labels") << "trial " << trial;
+      ++gave_up;
+    }
+    EXPECT_NE(result.stats.details["phase"]["distance"].value("method", std::string()), "route-enumeration")
+        << "trial " << trial;
+    expect_matches_oracle(instance, starved, trial);
+  }
+  EXPECT_GE(gave_up, 8);
+}
+
 TEST(Mip, DetailsHoldOnlyTheDocumentedKeys) {
   // The keys mip_solver.h and docs/mip.md list; a key written anywhere else fails here.
   const std::set<std::string> documented = {
