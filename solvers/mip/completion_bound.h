@@ -162,7 +162,7 @@ class WalkBound {
               other = candidate;
             }
           }
-          const std::size_t cell = static_cast<std::size_t>(v) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b);
+          const std::size_t cell = cell_of(v, b);
           if (value > best_[cell] + 1e-12) {
             best_[cell] = value;
             changed = true;
@@ -201,8 +201,11 @@ class WalkBound {
  private:
   static constexpr double kNone = -std::numeric_limits<double>::infinity();
 
+  std::size_t cell_of(int node, int b) const {
+    return static_cast<std::size_t>(node) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b);
+  }
   double at(int node, int b, int from) const {
-    const std::size_t cell = static_cast<std::size_t>(node) * static_cast<std::size_t>(buckets_) + static_cast<std::size_t>(b);
+    const std::size_t cell = cell_of(node, b);
     if (two_cycle_free_ && from >= 0 && first_step_[cell] == from) return other_[cell];
     return best_[cell];
   }

@@ -32,16 +32,14 @@ struct TargetSet {
     return ((words[static_cast<std::size_t>((target - 1) / 64)] >> ((target - 1) % 64)) & 1U) != 0;
   }
   bool meets(const TargetSet& other) const {
-    for (int k = 0; k < Words; ++k) {
-      if ((words[static_cast<std::size_t>(k)] & other.words[static_cast<std::size_t>(k)]) != 0) return true;
+    for (std::size_t k = 0; k < words.size(); ++k) {
+      if ((words[k] & other.words[k]) != 0) return true;
     }
     return false;
   }
   TargetSet operator|(const TargetSet& other) const {
     TargetSet set;
-    for (int k = 0; k < Words; ++k) {
-      set.words[static_cast<std::size_t>(k)] = words[static_cast<std::size_t>(k)] | other.words[static_cast<std::size_t>(k)];
-    }
+    for (std::size_t k = 0; k < words.size(); ++k) set.words[k] = words[k] | other.words[k];
     return set;
   }
   bool operator==(const TargetSet&) const = default;
@@ -116,11 +114,11 @@ HalfPaths<Words> grow_half_paths(const TopFormulation& f, PathSide side, const R
         if (length > half || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
         const double collected = here.profit + profit[static_cast<std::size_t>(next)];
         const Distance at_least = length + to_other_depot[static_cast<std::size_t>(next)];
-        if (collected + prospect(next, length, here.node) - prices.length_weight * at_least - prices.fleet < threshold) {
-          continue;
-        }
+        const double best_route = collected + prospect(next, length, here.node) - prices.length_weight * at_least;
+        if (best_route - prices.fleet < threshold) continue;
         const HalfPath<Words> grown{next, index, here.visited | TargetSet<Words>::of(next), length, collected};
-        auto [it, inserted] = next_level.try_emplace(SetAndNode<Words>{grown.visited, next}, static_cast<int>(paths.size()));
+        auto [it, inserted] =
+            next_level.try_emplace(SetAndNode<Words>{grown.visited, next}, static_cast<int>(paths.size()));
         if (inserted) {
           paths.push_back(grown);
           if (static_cast<long long>(paths.size()) > label_limit) {

@@ -173,7 +173,8 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
     // Asked for one less: every solution scoring at least that has all its routes listed, so the
     // packing found is still an optimum (the proof pipeline takes it as proven).
     if (best >= 1) {
-      const mip::RoutePacking below = mip::pack_enumerated_routes(formulation, bound, best - 1, mip::PackingGoal::most_score, {}, Deadline());
+      const mip::RoutePacking below =
+          mip::pack_enumerated_routes(formulation, bound, best - 1, mip::PackingGoal::most_score, {}, Deadline());
       ASSERT_TRUE(below.complete && below.found) << "trial " << trial << ": " << below.stopped_by;
       EXPECT_EQ(below.best_score, best) << "trial " << trial;
     }
@@ -251,13 +252,14 @@ void expect_listing(const Instance& instance, const mip::TopFormulation& f, cons
     std::sort(visited.begin(), visited.end());
     EXPECT_EQ(std::adjacent_find(visited.begin(), visited.end()), visited.end()) << "trial " << trial;
     EXPECT_EQ(word_set(f, visited), route.targets) << "trial " << trial;
+    const auto node = [&](int local) { return f.node_of[static_cast<std::size_t>(local)]; };
     Distance length = 0.0;
     int at = 0;
     for (const int t : route.route) {
-      length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(t)]);
+      length += instance.distance(node(at), node(t));
       at = t;
     }
-    length += instance.distance(f.node_of[static_cast<std::size_t>(at)], f.node_of[static_cast<std::size_t>(f.end_node())]);
+    length += instance.distance(node(at), node(f.end_node()));
     EXPECT_NEAR(length, route.length, 1e-9) << "trial " << trial;
   }
 }
@@ -408,7 +410,8 @@ TEST(RouteEnumeration, ListsRoutesOnInstancesOfMoreThanOneWordOfTargets) {
       mip::RoutePrices prices;
       prices.profit.assign(static_cast<std::size_t>(f.end_node() + 1), -1e6);
       for (const int t : live) {
-        prices.profit[static_cast<std::size_t>(t)] = static_cast<double>(f.score[static_cast<std::size_t>(t)]) * rng.uniform();
+        const double score = static_cast<double>(f.score[static_cast<std::size_t>(t)]);
+        prices.profit[static_cast<std::size_t>(t)] = score * rng.uniform();
       }
       prices.fleet = rng.uniform();
       const double threshold = -3.0 + 4.0 * rng.uniform();
