@@ -23,8 +23,10 @@ struct MipParams {
   // them exactly (route_enumeration.h); the same share of the time left.
   bool route_enumeration = true;
   // Partial paths route enumeration may grow before it gives up: 24 + 8·⌈targets/64⌉ bytes each,
-  // about 170 MB at the default on 150 targets (docs/mip.md).
+  // about 170 MB at the default on 150 targets (docs/mip.md). At most kMaxEnumerationLabels, which
+  // keeps them (and their vector's growth) well inside a solver's 4 GiB of working memory.
   int enumeration_labels = 3'000'000;
+  static constexpr int kMaxEnumerationLabels = 20'000'000;
   // One UAV on a symmetric closed tour: solve both phases on the orienteering edge model
   // (orienteering.h) instead of the route stages and the arc model.
   bool orienteering_model = true;
@@ -72,7 +74,8 @@ struct MipParams {
         param::declare("enumeration_labels", &P::enumeration_labels)
             .with_flag("--enumeration-labels")
             .with_help("partial paths route enumeration may grow before it gives up")
-            .at_least(1),
+            .at_least(1)
+            .at_most(kMaxEnumerationLabels),
         param::declare("orienteering_model", &P::orienteering_model)
             .with_flag("--no-orienteering-model")
             .with_help("no orienteering edge model for one UAV (route stages and arc model instead)"),
