@@ -91,7 +91,7 @@ struct HalfPaths {
 
 template <int Words>
 HalfPaths<Words> grow_half_paths(const TopFormulation& f, PathSide side, const RoutePrices& prices, double threshold,
-                          Distance half, long long label_limit, const Deadline& deadline) {
+                                 Distance half, long long label_limit, const Deadline& deadline) {
   const std::vector<double>& profit = prices.profit;
   const PathDirection direction(f, side);
   const auto& to_other_depot = direction.to_other_depot;
@@ -173,7 +173,7 @@ RouteEnumeration enumerate_with(const TopFormulation& f, const RoutePrices& pric
   result.labels = static_cast<long long>(starts.paths.size());
   if (*starts.stopped_by != '\0') return stop(starts.stopped_by);
   const HalfPaths<Words> ends = grow_half_paths<Words>(f, PathSide::to_end, prices, threshold, half,
-                                                options.label_limit - result.labels, deadline);
+                                                       options.label_limit - result.labels, deadline);
   result.labels += static_cast<long long>(ends.paths.size());
   if (*ends.stopped_by != '\0') return stop(ends.stopped_by);
   // Per first target, the paths to the end by decreasing net profit (reduced profit less the
@@ -307,13 +307,14 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RoutePrices& 
   if (by_distance) shape.min_score = static_cast<double>(target) - 0.5;
   RouteModel model(shape);
   for (const EnumeratedRoute& column : columns) {
+    // The route's own targets, in increasing order (its target set), as coverage rows.
     std::vector<int> rows;
     double score = 0.0;
-    for (int t = 1; t <= targets; ++t) {
-      if (((column.targets[static_cast<std::size_t>((t - 1) / 64)] >> ((t - 1) % 64)) & 1U) == 0) continue;
+    for (const int t : column.route) {
       rows.push_back(t - 1);
       score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
     }
+    std::sort(rows.begin(), rows.end());
     model.add_route(std::move(rows), score, column.length);
   }
   RouteModel::PackOptions pack_options;

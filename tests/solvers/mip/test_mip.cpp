@@ -43,10 +43,12 @@ bool distance_proven(const SolveResult& result) {
 
 // Solves with the MIP and the oracle; checks equal optimal scores, equal distances where phase 2
 // is proven, and a valid MIP solution.
-// `method`, when given, receives how phase 2 was proven ("route-enumeration" or "branch-and-cut").
+// `method`, when given, receives how phase 2 was proven ("route-enumeration" or "branch-and-cut");
+// `solved`, when given, the MIP's result.
 void expect_matches_oracle(const Instance& instance, const MipParams& params, int trial,
-                           std::string* method = nullptr) {
+                           std::string* method = nullptr, SolveResult* solved = nullptr) {
   const SolveResult mip = run(make_mip_solver(params, mip_warm_start(params)), instance);
+  if (solved != nullptr) *solved = mip;
   const SolveResult dp = run(make_exact_dp_solver({}), instance);
   const ValidationReport report = validate(instance, mip.solution);
   ASSERT_TRUE(report.ok()) << "trial " << trial << ": " << report.summary();
@@ -281,7 +283,8 @@ TEST(Mip, EnumerationStarvedOfPartialPathsGivesUpAndBranchAndCutStillProves) {
   int gave_up = 0;
   for (int trial = 0; trial < 16; ++trial) {
     const Instance instance = make_instance(random_spec(rng, 5 + static_cast<int>(rng.below(5))));
-    const SolveResult result = run(make_mip_solver(starved, mip_warm_start(starved)), instance);
+    SolveResult result;
+    expect_matches_oracle(instance, starved, trial, nullptr, &result);
     for (const char* key : {"route_enumeration", "distance_bound_enumeration", "distance_enumeration"}) {
       if (!result.stats.details.contains(key)) continue;
       EXPECT_FALSE(result.stats.details[key].value("complete", true)) << "trial " << trial << " " << key;
@@ -290,7 +293,6 @@ TEST(Mip, EnumerationStarvedOfPartialPathsGivesUpAndBranchAndCutStillProves) {
     }
     EXPECT_NE(result.stats.details["phase"]["distance"].value("method", std::string()), "route-enumeration")
         << "trial " << trial;
-    expect_matches_oracle(instance, starved, trial);
   }
   EXPECT_GE(gave_up, 8);
 }

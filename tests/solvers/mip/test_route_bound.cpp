@@ -388,9 +388,10 @@ TEST(RouteEnumeration, ListsExactlyTheRoutesAboveTheThresholdShortestPerSet) {
 }
 
 TEST(RouteEnumeration, ListsRoutesOnInstancesOfMoreThanOneWordOfTargets) {
-  // 65–256 targets take two to four words per target set. A handful of live targets, spread over
-  // every word, can pay for a route; every other target costs far more than any route collects,
-  // so the brute force over the live ones knows the whole listing.
+  // 65–256 targets take two to four words per target set. A handful of live targets, drawn at
+  // random and always with the last one (the last bit of the last word), can pay for a route;
+  // every other target costs far more than any route collects, so the brute force over the live
+  // ones knows the whole listing.
   Rng rng(91);
   long long listed = 0;
   int trial = 0;
