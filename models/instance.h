@@ -61,6 +61,11 @@ class Instance {
     }
     return rule_distance(from, to);
   }
+  // The kept table's row of `from` (row[to] == distance(from, to)), or null when the distances
+  // come from the rule on demand (large instances): for scans that read many distances from one node.
+  const Distance* distance_row(NodeIndex from) const {
+    return table_ == nullptr ? nullptr : table_ + static_cast<std::size_t>(from) * table_stride_;
+  }
   // True when the distances are an explicit matrix (from the file or the builder), not a rule on
   // coordinates.
   bool explicit_distances() const { return !rule_; }

@@ -1,9 +1,36 @@
 #include "solvers/mmas_ls/route_shortening.h"
 
+#include <vector>
+
 namespace uavcover::mmas_ls {
+namespace {
+
+// Route r with both depots (path[g] and path[g + 1] are the ends of gap g) and each gap's length
+// (leg[g]): the sweeps below read a gap's ends and length from these instead of the depot tests of
+// node_before / node_at_or_end and a distance lookup. Reloaded after every applied move.
+struct RouteArrays {
+  std::vector<NodeIndex> path;
+  std::vector<Distance> leg;
+
+  void load(const Plan& plan, int r) {
+    const auto& targets = plan.route(r);
+    path.assign(1, Instance::start_depot());
+    path.insert(path.end(), targets.begin(), targets.end());
+    path.push_back(plan.instance().end_depot());
+    leg.resize(path.size() - 1);
+    for (std::size_t g = 0; g + 1 < path.size(); ++g) leg[g] = plan.d(path[g], path[g + 1]);
+  }
+};
+
+}  // namespace
 
 bool RouteShortening::two_opt(Plan& plan, int r) const {
   if (near_ != nullptr) return two_opt_near(plan, r);
+  // On symmetric distances each reversal is screened with two lookups and the two legs it
+  // removes, and evaluate() (the same arithmetic, plus the range check) runs only for those that
+  // shorten the route. Per thread: one LocalSearch serves every job.
+  thread_local RouteArrays route;
+  route.load(plan, r);
   bool changed = false;
   bool again = true;
   while (again) {
@@ -11,11 +38,32 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
     const int size = plan.route_size(r);
     for (int i = 0; i + 1 < size; ++i) {
       if (out_of_time()) return changed;
+      const NodeIndex* nodes = route.path.data();
+      const Distance* legs = route.leg.data();
+      NodeIndex p = nodes[i];
+      NodeIndex a = nodes[i + 1];
+      const Distance* from_p = plan.instance().distance_row(p);
+      const Distance* from_a = plan.instance().distance_row(a);
       for (int j = i + 1; j < size; ++j) {
+        if (symmetric_) {
+          const NodeIndex b = nodes[j + 1];
+          const NodeIndex q = nodes[j + 2];
+          const Distance p_b = from_p != nullptr ? from_p[b] : plan.d(p, b);
+          const Distance a_q = from_a != nullptr ? from_a[q] : plan.d(a, q);
+          const Distance change = p_b + a_q - legs[i] - legs[j + 1];
+          if (change >= -kDistanceTieTolerance) continue;  // evaluate() would find it no shorter
+        }
         const TwoOpt::Move move{r, i, j};
         const auto delta = two_opt_.evaluate(plan, move);
         if (delta && improves(*delta)) {
           two_opt_.apply(plan, move);
+          route.load(plan, r);
+          nodes = route.path.data();
+          legs = route.leg.data();
+          p = nodes[i];
+          a = nodes[i + 1];  // the old last of the reversed stretch
+          from_p = plan.instance().distance_row(p);
+          from_a = plan.instance().distance_row(a);
           changed = again = true;
         }
       }
@@ -66,6 +114,11 @@ bool RouteShortening::two_opt_near(Plan& plan, int r) const {
 }
 
 bool RouteShortening::or_opt(Plan& plan, int r) const {
+  // The gap scan below is the local search's hottest loop (half of its CPU on routes of 50
+  // targets). Per thread: one LocalSearch serves every job.
+  thread_local RouteArrays route;
+  thread_local std::vector<int> near_gaps;
+  route.load(plan, r);
   bool changed = false;
   bool again = true;
   while (again) {
@@ -75,44 +128,57 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
         if (out_of_time()) return changed;
         // Screen every gap with the plain edge arithmetic; evaluate() confirms (and checks range
         // and asymmetric reversals) only the candidates that look improving.
-        const auto& targets = plan.route(r);
         const int size = plan.route_size(r);
         const int last = i + length - 1;
-        const NodeIndex p = plan.node_before(r, i);
-        const NodeIndex q = plan.node_after(r, last);
-        const NodeIndex first_node = targets[static_cast<std::size_t>(i)];
-        const NodeIndex last_node = targets[static_cast<std::size_t>(last)];
-        const Distance removed = plan.d(p, q) - plan.d(p, first_node) - plan.d(last_node, q);
+        const NodeIndex* nodes = route.path.data();
+        const Distance* legs = route.leg.data();
+        const NodeIndex p = nodes[i];
+        const NodeIndex q = nodes[last + 2];
+        const NodeIndex first_node = nodes[i + 1];
+        const NodeIndex last_node = nodes[last + 1];
+        const Distance removed = plan.d(p, q) - legs[i] - legs[last + 1];
         if (removed >= 0.0) continue;  // taking the segment out saves nothing; no gap can win
+        // The gaps to try, in order: every gap, or (granular) those on either side of the
+        // segment ends' nearest targets on this route. One loop over both keeps its body inline.
+        int count = size + 1;
+        if (near_ != nullptr) {
+          near_gaps.clear();
+          for (NodeIndex end_node : {first_node, last_node}) {
+            for (NodeIndex v : (*near_)[static_cast<std::size_t>(end_node)]) {
+              if (plan.route_of(v) != r) continue;
+              near_gaps.push_back(plan.position_of(v));
+              near_gaps.push_back(plan.position_of(v) + 1);
+            }
+          }
+          count = static_cast<int>(near_gaps.size());
+        }
+        // The screen runs on symmetric distances only, where d(x, first) is first's row at x (bit
+        // for bit: see symmetric_distances), read without the table test of every distance() call.
+        const Distance* from_first = plan.instance().distance_row(first_node);
+        const Distance* from_last = plan.instance().distance_row(last_node);
+        const auto d_first = [&](NodeIndex x) {
+          return from_first != nullptr ? from_first[x] : plan.d(first_node, x);
+        };
+        const auto d_last = [&](NodeIndex x) { return from_last != nullptr ? from_last[x] : plan.d(last_node, x); };
         bool moved = false;
-        const auto try_gap = [&](int gap) {
-          if (gap < 0 || gap > size || (gap >= i && gap <= i + length)) return;
-          const NodeIndex a = plan.node_before(r, gap);
-          const NodeIndex b = plan.node_at_or_end(r, gap);
-          const Distance base = removed - plan.d(a, b);
+        for (int c = 0; c < count && !moved; ++c) {
+          const int gap = near_ == nullptr ? c : near_gaps[static_cast<std::size_t>(c)];
+          if (gap < 0 || gap > size || (gap >= i && gap <= i + length)) continue;
+          const NodeIndex a = nodes[gap];
+          const NodeIndex b = nodes[gap + 1];
+          const Distance base = removed - legs[gap];
           for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
-            const Distance screen = reversed ? base + plan.d(a, last_node) + plan.d(first_node, b)
-                                             : base + plan.d(a, first_node) + plan.d(last_node, b);
-            if (screen >= -kDistanceTieTolerance && or_opt_.symmetric()) continue;
+            if (symmetric_) {
+              const Distance screen = reversed ? base + d_last(a) + d_first(b) : base + d_first(a) + d_last(b);
+              if (screen >= -kDistanceTieTolerance) continue;
+            }
             const OrOpt::Move move{r, i, length, gap, reversed != 0};
             const auto delta = or_opt_.evaluate(plan, move);
             if (delta && improves(*delta)) {
               or_opt_.apply(plan, move);
+              route.load(plan, r);
               changed = again = moved = true;
               break;
-            }
-          }
-        };
-        if (near_ == nullptr) {
-          for (int gap = 0; gap <= size && !moved; ++gap) try_gap(gap);
-        } else {
-          // The gaps on either side of the segment ends' nearest targets on this route.
-          for (NodeIndex end_node : {first_node, last_node}) {
-            for (NodeIndex v : (*near_)[static_cast<std::size_t>(end_node)]) {
-              if (moved) break;
-              if (plan.route_of(v) != r) continue;
-              try_gap(plan.position_of(v));
-              if (!moved) try_gap(plan.position_of(v) + 1);
             }
           }
         }

@@ -18,7 +18,8 @@ class RouteShortening {
   // nearest targets, Or-opt only the gaps next to the segment ends' nearest targets. Large
   // instances (large_instance.h): a full sweep of a route of 1 000 targets is 10^6 moves.
   RouteShortening(bool symmetric, const Deadline* deadline, const std::vector<std::vector<NodeIndex>>* near = nullptr)
-      : two_opt_(symmetric), or_opt_(symmetric), deadline_(deadline), near_(symmetric ? near : nullptr) {}
+      : symmetric_(symmetric), two_opt_(symmetric), or_opt_(symmetric), deadline_(deadline),
+        near_(symmetric ? near : nullptr) {}
 
   // First-improvement 2-opt on route r until no reversal shortens it; true when it changed the route.
   bool two_opt(Plan& plan, int r) const;
@@ -30,6 +31,7 @@ class RouteShortening {
  private:
   bool out_of_time() const { return deadline_ != nullptr && deadline_->expired(); }
   bool two_opt_near(Plan& plan, int r) const;
+  bool symmetric_;
   TwoOpt two_opt_;
   OrOpt or_opt_;
   const Deadline* deadline_;

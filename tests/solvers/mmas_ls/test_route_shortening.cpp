@@ -1,0 +1,184 @@
+// RouteShortening's 2-opt and Or-opt sweeps read the route from arrays of its nodes and legs and
+// screen each move before evaluate() confirms it. They must apply the same moves, in the same
+// order, as the plain first-improvement sweeps over every move by the operators' own evaluate():
+// a run of mmas-ls stays bit for bit what it was. Checked against those plain sweeps, written out
+// here, on random routes over symmetric (coordinates) and asymmetric (explicit matrix) distances.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <vector>
+
+#include "models/random.h"
+#include "solvers/mmas_ls/neighbours.h"
+#include "solvers/mmas_ls/operators/or_opt.h"
+#include "solvers/mmas_ls/operators/two_opt.h"
+#include "solvers/mmas_ls/route_shortening.h"
+#include "solvers/routes/plan.h"
+#include "validation/validator.h"
+
+namespace uavcover::mmas_ls {
+namespace {
+
+using routes::Plan;
+
+// Random points; with `asymmetric` the same distances as an explicit matrix, each entry stretched
+// by up to 30 % on its own, so that d(i, j) != d(j, i).
+Instance random_instance(Rng& rng, int targets, bool closed, bool asymmetric) {
+  InstanceBuilder builder;
+  builder.name("shortening");
+  std::vector<Point> points;
+  points.push_back(Point{rng.uniform() * 100.0, rng.uniform() * 100.0});
+  for (int t = 1; t <= targets; ++t) points.push_back(Point{rng.uniform() * 100.0, rng.uniform() * 100.0});
+  points.push_back(closed ? points.front() : Point{rng.uniform() * 100.0, rng.uniform() * 100.0});
+  const int nodes = static_cast<int>(points.size());
+  for (int k = 0; k < nodes; ++k) {
+    const Score score = k == 0 || k == nodes - 1 ? 0 : 1;
+    if (asymmetric) {
+      builder.add_node(k, score);
+    } else {
+      builder.add_node(k, points[static_cast<std::size_t>(k)], score);
+    }
+  }
+  if (asymmetric) {
+    DistanceMatrix matrix(nodes, nodes);
+    for (int i = 0; i < nodes; ++i) {
+      for (int j = 0; j < nodes; ++j) {
+        const Point& a = points[static_cast<std::size_t>(i)];
+        const Point& b = points[static_cast<std::size_t>(j)];
+        matrix(i, j) = i == j ? 0.0 : std::hypot(a.x - b.x, a.y - b.y) * (1.0 + 0.3 * rng.uniform());
+      }
+    }
+    builder.distances(std::move(matrix));
+  }
+  builder.closed_tours(closed);
+  builder.fleet(1, 1e9);  // every order fits: the sweeps only shorten
+  return builder.build();
+}
+
+// A plan flying every target on one route, in random order.
+Plan random_route(const Instance& instance, Rng& rng) {
+  std::vector<NodeIndex> order(static_cast<std::size_t>(instance.num_targets()));
+  std::iota(order.begin(), order.end(), instance.first_target());
+  for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng.below(k)]);
+  Plan plan(instance);
+  plan.assign(0, order);
+  return plan;
+}
+
+// The plain 2-opt sweep: every reversal (i, j) in order, applied as soon as evaluate() finds it
+// shorter, until a whole sweep finds nothing.
+void plain_two_opt(Plan& plan, const TwoOpt& two_opt) {
+  bool again = true;
+  while (again) {
+    again = false;
+    const int size = plan.route_size(0);
+    for (int i = 0; i + 1 < size; ++i) {
+      for (int j = i + 1; j < size; ++j) {
+        const TwoOpt::Move move{0, i, j};
+        const auto delta = two_opt.evaluate(plan, move);
+        if (delta && improves(*delta)) {
+          two_opt.apply(plan, move);
+          again = true;
+        }
+      }
+    }
+  }
+}
+
+// The plain Or-opt sweep: segments of 1, 2, 3 targets, every gap and orientation, the first
+// improving move per segment; a segment whose removal saves nothing is skipped, and on symmetric
+// distances a gap whose edge arithmetic shows no gain is not evaluated (the sweep has always
+// screened that way).
+void plain_or_opt(Plan& plan, const OrOpt& or_opt) {
+  bool again = true;
+  while (again) {
+    again = false;
+    for (int length = 1; length <= 3; ++length) {
+      for (int i = 0; i + length <= plan.route_size(0); ++i) {
+        const int size = plan.route_size(0);
+        const int last = i + length - 1;
+        const NodeIndex p = plan.node_before(0, i);
+        const NodeIndex q = plan.node_after(0, last);
+        const NodeIndex first_node = plan.route(0)[static_cast<std::size_t>(i)];
+        const NodeIndex last_node = plan.route(0)[static_cast<std::size_t>(last)];
+        const Distance removed = plan.d(p, q) - plan.d(p, first_node) - plan.d(last_node, q);
+        if (removed >= 0.0) continue;
+        bool moved = false;
+        for (int gap = 0; gap <= size && !moved; ++gap) {
+          if (gap >= i && gap <= i + length) continue;
+          const NodeIndex a = plan.node_before(0, gap);
+          const NodeIndex b = plan.node_at_or_end(0, gap);
+          const Distance base = removed - plan.d(a, b);
+          for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
+            const Distance screen = reversed ? base + plan.d(a, last_node) + plan.d(first_node, b)
+                                             : base + plan.d(a, first_node) + plan.d(last_node, b);
+            if (screen >= -kDistanceTieTolerance && or_opt.symmetric()) continue;
+            const OrOpt::Move move{0, i, length, gap, reversed != 0};
+            const auto delta = or_opt.evaluate(plan, move);
+            if (delta && improves(*delta)) {
+              or_opt.apply(plan, move);
+              again = moved = true;
+              break;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+struct Case {
+  int targets;
+  bool closed;
+  bool asymmetric;
+};
+
+class RouteShorteningSweeps : public ::testing::TestWithParam<Case> {};
+
+TEST_P(RouteShorteningSweeps, ApplyTheMovesOfThePlainSweepsInTheSameOrder) {
+  const Case c = GetParam();
+  Rng rng(31 + static_cast<Seed>(c.targets) + (c.asymmetric ? 1000 : 0) + (c.closed ? 7 : 0));
+  int changed_routes = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const Instance instance = random_instance(rng, c.targets, c.closed, c.asymmetric);
+    const bool symmetric = symmetric_distances(instance);
+    ASSERT_EQ(symmetric, !c.asymmetric);
+    const RouteShortening shortening(symmetric, nullptr);
+    const TwoOpt two_opt(symmetric);
+    const OrOpt or_opt(symmetric);
+    const Plan start = random_route(instance, rng);
+
+    Plan swept = start;
+    Plan plain = start;
+    const bool two_opt_changed = shortening.two_opt(swept, 0);
+    plain_two_opt(plain, two_opt);
+    ASSERT_EQ(swept.route(0), plain.route(0)) << "2-opt, trial " << trial;
+    EXPECT_EQ(two_opt_changed, plain.route(0) != start.route(0));
+    changed_routes += two_opt_changed ? 1 : 0;
+
+    // Or-opt from the random order itself, and from the 2-opt optimum (fewer, subtler moves).
+    for (const Plan& from : {start, swept}) {
+      Plan or_swept = from;
+      Plan or_plain = from;
+      const bool or_changed = shortening.or_opt(or_swept, 0);
+      plain_or_opt(or_plain, or_opt);
+      ASSERT_EQ(or_swept.route(0), or_plain.route(0)) << "Or-opt, trial " << trial;
+      EXPECT_EQ(or_changed, or_plain.route(0) != from.route(0));
+      EXPECT_EQ(or_swept.length(0), or_plain.length(0));
+      changed_routes += or_changed ? 1 : 0;
+    }
+    ClaimedSolution claimed;
+    claimed.routes.push_back(swept.route(0));
+    EXPECT_TRUE(validate_solution(instance, claimed).ok());
+  }
+  EXPECT_GT(changed_routes, 0) << "the sweeps never moved anything: the comparison proves nothing";
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomRoutes, RouteShorteningSweeps,
+                         ::testing::Values(Case{3, false, false}, Case{9, true, false}, Case{30, false, false},
+                                           Case{60, true, false}, Case{12, false, true}, Case{45, true, true}));
+
+}  // namespace
+}  // namespace uavcover::mmas_ls
