@@ -150,27 +150,27 @@ TEST_P(RouteShorteningSweeps, ApplyTheMovesOfThePlainSweepsInTheSameOrder) {
     const OrOpt or_opt(symmetric);
     const Plan start = random_route(instance, rng);
 
-    Plan swept = start;
-    Plan plain = start;
-    const bool two_opt_changed = shortening.two_opt(swept, 0);
-    plain_two_opt(plain, two_opt);
-    ASSERT_EQ(swept.route(0), plain.route(0)) << "2-opt, trial " << trial;
-    EXPECT_EQ(two_opt_changed, plain.route(0) != start.route(0));
-    changed_routes += two_opt_changed ? 1 : 0;
-
+    // One sweep both ways from `from`: the same route, and the same answer to "changed?".
+    const auto compare = [&](const Plan& from, auto sweep, auto plain_sweep, const char* what) {
+      Plan swept = from;
+      Plan plain = from;
+      const bool changed = sweep(swept);
+      plain_sweep(plain);
+      EXPECT_EQ(swept.route(0), plain.route(0)) << what << ", trial " << trial;
+      EXPECT_EQ(changed, plain.route(0) != from.route(0)) << what << ", trial " << trial;
+      EXPECT_EQ(swept.length(0), plain.length(0)) << what << ", trial " << trial;
+      changed_routes += changed ? 1 : 0;
+      return swept;
+    };
+    const auto sweep_two_opt = [&](Plan& plan) { return shortening.two_opt(plan, 0); };
+    const auto sweep_or_opt = [&](Plan& plan) { return shortening.or_opt(plan, 0); };
+    const Plan two_opted = compare(start, sweep_two_opt, [&](Plan& plan) { plain_two_opt(plan, two_opt); }, "2-opt");
     // Or-opt from the random order itself, and from the 2-opt optimum (fewer, subtler moves).
-    for (const Plan& from : {start, swept}) {
-      Plan or_swept = from;
-      Plan or_plain = from;
-      const bool or_changed = shortening.or_opt(or_swept, 0);
-      plain_or_opt(or_plain, or_opt);
-      ASSERT_EQ(or_swept.route(0), or_plain.route(0)) << "Or-opt, trial " << trial;
-      EXPECT_EQ(or_changed, or_plain.route(0) != from.route(0));
-      EXPECT_EQ(or_swept.length(0), or_plain.length(0));
-      changed_routes += or_changed ? 1 : 0;
+    for (const Plan* from : {&start, &two_opted}) {
+      compare(*from, sweep_or_opt, [&](Plan& plan) { plain_or_opt(plan, or_opt); }, "Or-opt");
     }
     ClaimedSolution claimed;
-    claimed.routes.push_back(swept.route(0));
+    claimed.routes.push_back(two_opted.route(0));
     EXPECT_TRUE(validate_solution(instance, claimed).ok());
   }
   EXPECT_GT(changed_routes, 0) << "the sweeps never moved anything: the comparison proves nothing";
