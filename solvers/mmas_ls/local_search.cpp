@@ -125,7 +125,11 @@ bool sweep_routed_targets(const Plan& plan, OutOfTime out_of_time, TryTarget try
 // another route (before or after it), else into an empty route.
 bool LocalSearch::relocate_sweep(Plan& plan) const {
   return sweep_routed_targets(plan, [this] { return out_of_time(); }, [&](NodeIndex u) {
+    // evaluate()'s change is insertion cost − removal gain; a gap whose change shows no gain is
+    // skipped before its range checks (the same arithmetic: the moves applied are unchanged).
+    const Distance gain = plan.removal_gain(plan.route_of(u), plan.position_of(u));
     const auto try_move = [&](int rb, int gap) {
+      if (plan.insertion_cost(rb, gap, u) - gain >= -kDistanceTieTolerance) return false;
       const Relocate::Move move{plan.route_of(u), plan.position_of(u), rb, gap};
       const auto delta = relocate_.evaluate(plan, move);
       if (delta && improves(*delta)) {
