@@ -21,7 +21,7 @@
 namespace uavcover {
 
 // #16: 6 n, back from the 5 n of 2026-12-18 now that the 2-opt and Or-opt sweeps cost 0.85x the
-// CPU: the extra wait gained 4 runs at the BKS over seeds 1-5 (docs/benchmark.md). The restart
+// CPU: the extra wait gained 5 runs at the BKS over seeds 1-5 (docs/benchmark.md). The restart
 // scale stays the 6 n it was tuned with, so up to the stop a run takes the same path with either.
 int default_stall_iterations(int reachable_targets) { return std::max(300, 6 * reachable_targets); }
 int default_restart_iterations(int reachable_targets) { return std::max(25, std::max(300, 6 * reachable_targets) / 4); }
