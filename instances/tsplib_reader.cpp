@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <unordered_map>
 #include <vector>
 
@@ -264,8 +265,11 @@ class TsplibParser {
   // judged once both DIMENSION and EDGE_WEIGHT_TYPE: EXPLICIT are known, at the later one's line.
   void check_size(int line) const {
     if (!dimension_) return;
-    // The base is listed twice (start and end depot), so the instance has one node more.
-    if (const std::string problem = instance_size_problem(*dimension_ + 1, explicit_weights_); !problem.empty()) {
+    // The base is listed twice (start and end depot), so the instance has one node more; the
+    // largest DIMENSION an int64 holds stays as it is (the fuzzer found + 1 overflowing there).
+    const std::int64_t nodes =
+        *dimension_ < std::numeric_limits<std::int64_t>::max() ? *dimension_ + 1 : *dimension_;
+    if (const std::string problem = instance_size_problem(nodes, explicit_weights_); !problem.empty()) {
       fail(line, "DIMENSION " + std::to_string(*dimension_) + ": " + problem);
     }
   }

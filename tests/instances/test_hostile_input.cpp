@@ -143,6 +143,11 @@ TEST(HostileInstanceFile, InstancesBeyondTheMemoryLimitAreRefusedAtTheirHeader) 
   InputError error = read_error(folder.write("huge.tsp", huge_tsp).string());
   EXPECT_EQ(error.line(), 3) << error.what();
   EXPECT_TRUE(mentions(error, "100000001 nodes need about 23.8 GiB to read, above the 4.0 GiB limit")) << error.what();
+  // The largest DIMENSION an int64 holds (the fuzzer's find: counting the end depot overflowed).
+  const std::string largest = "NAME: big\nDIMENSION: 9223372036854775807\nEDGE_WEIGHT_TYPE: EUC_2D\n";
+  error = read_error(folder.write("largest.tsp", largest).string());
+  EXPECT_EQ(error.line(), 2) << error.what();
+  EXPECT_TRUE(mentions(error, "9223372036854775807 nodes need about")) << error.what();
   error = read_error(folder.write("huge.txt", "n 100000000\nm 2\ntmax 100\n0 0 0\n").string());
   EXPECT_EQ(error.line(), 1) << error.what();
   EXPECT_TRUE(mentions(error, "GiB")) << error.what();
