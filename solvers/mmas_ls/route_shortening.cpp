@@ -22,6 +22,11 @@ struct RouteArrays {
   }
 };
 
+// d(from, to) from `from`'s table row (Instance::distance_row) when the table is kept.
+Distance from_row(const Plan& plan, const Distance* row, NodeIndex from, NodeIndex to) {
+  return row != nullptr ? row[to] : plan.d(from, to);
+}
+
 }  // namespace
 
 bool RouteShortening::two_opt(Plan& plan, int r) const {
@@ -40,7 +45,7 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
       if (out_of_time()) return changed;
       const NodeIndex* nodes = route.path.data();
       const Distance* legs = route.leg.data();
-      NodeIndex p = nodes[i];
+      const NodeIndex p = nodes[i];  // before position i: no reversal from i on moves it
       NodeIndex a = nodes[i + 1];
       const Distance* from_p = plan.instance().distance_row(p);
       const Distance* from_a = plan.instance().distance_row(a);
@@ -48,9 +53,7 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
         if (symmetric_) {
           const NodeIndex b = nodes[j + 1];
           const NodeIndex q = nodes[j + 2];
-          const Distance p_b = from_p != nullptr ? from_p[b] : plan.d(p, b);
-          const Distance a_q = from_a != nullptr ? from_a[q] : plan.d(a, q);
-          const Distance change = p_b + a_q - legs[i] - legs[j + 1];
+          const Distance change = from_row(plan, from_p, p, b) + from_row(plan, from_a, a, q) - legs[i] - legs[j + 1];
           if (change >= -kDistanceTieTolerance) continue;  // evaluate() would find it no shorter
         }
         const TwoOpt::Move move{r, i, j};
@@ -60,9 +63,7 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
           route.load(plan, r);
           nodes = route.path.data();
           legs = route.leg.data();
-          p = nodes[i];
           a = nodes[i + 1];  // the old last of the reversed stretch
-          from_p = plan.instance().distance_row(p);
           from_a = plan.instance().distance_row(a);
           changed = again = true;
         }
@@ -156,10 +157,8 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
         // for bit: see symmetric_distances), read without the table test of every distance() call.
         const Distance* from_first = plan.instance().distance_row(first_node);
         const Distance* from_last = plan.instance().distance_row(last_node);
-        const auto d_first = [&](NodeIndex x) {
-          return from_first != nullptr ? from_first[x] : plan.d(first_node, x);
-        };
-        const auto d_last = [&](NodeIndex x) { return from_last != nullptr ? from_last[x] : plan.d(last_node, x); };
+        const auto d_first = [&](NodeIndex x) { return from_row(plan, from_first, first_node, x); };
+        const auto d_last = [&](NodeIndex x) { return from_row(plan, from_last, last_node, x); };
         bool moved = false;
         for (int c = 0; c < count && !moved; ++c) {
           const int gap = near_ == nullptr ? c : near_gaps[static_cast<std::size_t>(c)];
