@@ -27,6 +27,9 @@ struct MipParams {
   // keeps them (and their vector's growth) well inside a solver's 4 GiB of working memory.
   int enumeration_labels = 3'000'000;
   static constexpr int kMaxEnumerationLabels = 20'000'000;
+  // When a gap is still left: branch-and-price on the route LP (route_bound.h), branching on
+  // targets; the same share of the time left.
+  bool branch_and_price = true;
   // One UAV on a symmetric closed tour: solve both phases on the orienteering edge model
   // (orienteering.h) instead of the route stages and the arc model.
   bool orienteering_model = true;
@@ -76,6 +79,9 @@ struct MipParams {
             .with_help("partial paths route enumeration may grow before it gives up")
             .at_least(1)
             .at_most(kMaxEnumerationLabels),
+        param::declare("branch_and_price", &P::branch_and_price)
+            .with_flag("--no-branch-and-price")
+            .with_help("no branch-and-price on the route LP when enumeration leaves a gap"),
         param::declare("orienteering_model", &P::orienteering_model)
             .with_flag("--no-orienteering-model")
             .with_help("no orienteering edge model for one UAV (route stages and arc model instead)"),

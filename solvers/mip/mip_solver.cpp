@@ -113,6 +113,11 @@ struct ScoreEnumerationReport {
   std::optional<Objective> better_start;  // it found a solution one score step above the start
 };
 
+struct ScoreBranchingReport {
+  mip::ScoreBranching branching;
+  std::optional<Objective> better_start;  // a solution above the start met in the tree
+};
+
 struct DistanceColumnGenerationReport {
   mip::DistanceBound bound;
 };
@@ -137,6 +142,7 @@ struct StageReports {
   std::optional<ScoreColumnGenerationReport> score_column_generation;
   std::optional<FleetEdgeBoundReport> fleet_edge_bound;
   std::optional<ScoreEnumerationReport> score_enumeration;
+  std::optional<ScoreBranchingReport> score_branching;
   BranchAndCutReport score_branch_and_cut;
   std::optional<DistanceColumnGenerationReport> distance_column_generation;
   std::optional<DistanceEnumerationReport> distance_enumeration;
@@ -168,6 +174,8 @@ class ProofPipeline {
   // Is there a solution one score step better than the start? Only routes the duals price high
   // enough can be part of it.
   std::optional<ScoreEnumerationReport> score_enumeration();
+  // When a gap is left: branch-and-price on the route LP, from column generation's columns.
+  std::optional<ScoreBranchingReport> score_branching();
   // The arc model, capped by the score the route stages proved (none when the deadline came first).
   void build_arc_model();
   // Maximises the score over the arc model, unless the start already meets the cap.
@@ -305,6 +313,38 @@ std::optional<ScoreEnumerationReport> ProofPipeline::score_enumeration() {
     state_.incumbent_score = score_of(f_, state_.incumbent);
     state_.score_cap = std::min(state_.score_cap, std::max(state_.incumbent_score, packing.best_score));
     report.better_start = Objective{state_.incumbent_score, distance_of(f_, state_.incumbent.data())};
+  }
+  return report;
+}
+
+std::optional<ScoreBranchingReport> ProofPipeline::score_branching() {
+  const bool have_start = !state_.incumbent.empty();
+  if (!params_.branch_and_price || !have_start || !state_.route_bound || state_.score_cap <= state_.incumbent_score ||
+      !std::isfinite(state_.route_bound->bound) || context_.deadline.expired()) {
+    return std::nullopt;
+  }
+  ScoreBranchingReport report;
+  mip::BranchingOptions branching;
+  branching.step = granularity_;
+  branching.relative_margin = kStopBelowMargin;
+  report.branching = mip::branch_on_targets(f_, *state_.route_bound, state_.incumbent_score, branching,
+                                            mip::RouteBoundOptions{}, stage_deadline());
+  const mip::ScoreBranching& tree = report.branching;
+  if (!tree.solution.empty()) {
+    // The tree's routes were priced within the range; encode_solution checks them once more.
+    std::vector<double> better;
+    if (mip::encode_solution(f_, instance_, mip::global_routes(f_, tree.solution), better) &&
+        score_of(f_, better) > state_.incumbent_score) {
+      state_.incumbent = std::move(better);
+      state_.incumbent_score = score_of(f_, state_.incumbent);
+      report.better_start = Objective{state_.incumbent_score, distance_of(f_, state_.incumbent.data())};
+    }
+  }
+  if (tree.proven && state_.incumbent_score >= tree.incumbent) {
+    state_.score_cap = state_.incumbent_score;  // proven: nothing reaches the next score step
+  } else if (std::isfinite(tree.bound)) {
+    state_.score_cap =
+        std::min(state_.score_cap, std::max(state_.incumbent_score, round_score_bound(tree.bound, granularity_)));
   }
   return report;
 }
@@ -717,6 +757,14 @@ void write_details(nlohmann::json& details, const StageReports& reports, const P
       details["warm_start"]["distance"] = better->distance;
     }
   }
+  if (reports.score_branching) {
+    details["branch_and_price"] = reports.score_branching->branching.to_json();
+    if (const auto& better = reports.score_branching->better_start) {
+      details["warm_start"]["source"] = "branch-and-price";
+      details["warm_start"]["score"] = better->score;
+      details["warm_start"]["distance"] = better->distance;
+    }
+  }
   details["route_bound_cap"] = state.score_cap;
   if (reports.distance_column_generation) {
     details["distance_route_bound"] = reports.distance_column_generation->bound.to_json();
@@ -834,6 +882,7 @@ SolveResult MipSolver::solve(const Instance& instance, SolveContext& context) {
   reports.score_column_generation = pipeline.score_column_generation(reports.warm_start);
   reports.fleet_edge_bound = pipeline.fleet_edge_bound();
   reports.score_enumeration = pipeline.score_enumeration();
+  reports.score_branching = pipeline.score_branching();
   steps.done("warm_start_and_route_bound");
   pipeline.build_arc_model();
   steps.done("lp_build");

@@ -4,9 +4,11 @@
 // the best of NN and a heuristic, and capped by a column-generation bound over routes
 // (route_bound.h), which alone proves the score when the warm start meets it. The solve is a
 // pipeline of named stages over one proof state (warm start, score column generation, the fleet
-// edge bound (m >= 2, symmetric closed tours: fleet_edge_bound.h), score enumeration, score branch-and-cut, then distance column generation, distance enumeration and
-// distance branch-and-cut), each returning a report; phase 2 (the distance stages, when the score
-// is proven and time remains) minimises the total distance with the score fixed.
+// edge bound (m >= 2, symmetric closed tours: fleet_edge_bound.h), score enumeration, score
+// branch-and-price on the route LP, score branch-and-cut, then distance column generation,
+// distance enumeration and distance branch-and-cut), each returning a report; phase 2 (the
+// distance stages, when the score is proven and time remains) minimises the total distance with
+// the score fixed.
 //
 // stats.optimal: the score is proven optimal. stats.bound: proven upper bound on the score.
 // stats.details, every key it can hold (docs/mip.md, "Details"):
@@ -15,7 +17,8 @@
 //   conflict_pairs, warm_start {source, score, distance}, route_bound {...},
 //   route_bound_below_start, fleet_edge_bound {method, bound, plain, passes, rows, budget_cuts,
 //   time_s, cap_before},
-//   fleet_edge_bound_below_start, route_enumeration {...}, route_bound_cap, distance_route_bound {...},
+//   fleet_edge_bound_below_start, route_enumeration {...}, branch_and_price {...}, route_bound_cap,
+//   distance_route_bound {...},
 //   distance_bound_enumeration {...}, route_bound_distance_phase {...}, distance_enumeration {...},
 //   bound, optimal, gap, nodes, cuts {connectivity, incompatibility, infeasible_path},
 //   separation_calls, rejected_incumbents, root_lp_bound, phase {score, distance} (each ran,

@@ -73,6 +73,9 @@ class Neighbourhoods {
     return true;
   }
 
+  // N(v) for every local node, in the order they joined (v first).
+  const std::vector<std::vector<int>>& members() const { return members_; }
+
   // True when a label at `at` with `memory` may not go on to `target`.
   bool forbids(int at, Memory memory, int target) const {
     const int bit = position(at, target);
@@ -196,14 +199,21 @@ struct Labelling {
 // With `labels_per_node` > 0 it is a heuristic: a node keeps at most that many labels (those that
 // collected most), which finds improving routes fast while the duals are still far off.
 Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit, double mu,
-                      double length_weight, const std::vector<char>& candidate, PathSide side, Distance max_length,
-                      int labels_per_node, long long label_limit, const Deadline& deadline, ImprovingRoutes& found) {
+                      double length_weight, const std::vector<char>& candidate, const std::vector<char>& arc_allowed,
+                      PathSide side, Distance max_length, int labels_per_node, long long label_limit,
+                      const Deadline& deadline, ImprovingRoutes& found) {
   const PathDirection direction(f, side);
   const auto& to_other_depot = direction.to_other_depot;
   const int end = f.end_node();
   const ProspectBound prospect(f, profit, candidate, side, &deadline);
   // Only start labels close into routes (over their arc into the end depot).
-  const std::vector<Distance> closing = direction.forward ? closing_lengths(f) : std::vector<Distance>{};
+  std::vector<Distance> closing = direction.forward ? closing_lengths(f) : std::vector<Distance>{};
+  if (direction.forward && !arc_allowed.empty()) {
+    for (const int arc : f.arcs_in[static_cast<std::size_t>(end)]) {
+      const auto tail = static_cast<std::size_t>(f.arcs[static_cast<std::size_t>(arc)].tail);
+      if (!arc_allowed[static_cast<std::size_t>(arc)]) closing[tail] = kInfinity;
+    }
+  }
 
   Labelling result;
   std::vector<Label>& labels = result.labels;
@@ -244,6 +254,7 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       continue;
     }
     for (int arc_index : direction.arcs_on[static_cast<std::size_t>(label.node)]) {
+      if (!arc_allowed.empty() && !arc_allowed[static_cast<std::size_t>(arc_index)]) continue;
       const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
       const int next = direction.next(arc);
       if (next == direction.other_depot || !candidate[static_cast<std::size_t>(next)]) continue;
@@ -304,8 +315,8 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
 // rest (at most half the range long). The join is an ng-route when no target is remembered by
 // both halves (Baldacci, Mingozzi, Roberti 2011).
 void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, double length_weight, Distance half,
-                 const Labelling& starts, const Labelling& ends, const Deadline& deadline, ImprovingRoutes& found,
-                 bool& stopped) {
+                 const std::vector<char>& arc_allowed, const Labelling& starts, const Labelling& ends,
+                 const Deadline& deadline, ImprovingRoutes& found, bool& stopped) {
   const int end = f.end_node();
   // Per first target, the undominated backward labels by decreasing net profit (profit less the
   // weighted length): a scan stops as soon as the pair can no longer improve.
@@ -325,6 +336,7 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, d
     if (starts.dead[s_index]) continue;
     const Label& head = starts.labels[s_index];
     for (const int arc_index : f.arcs_out[static_cast<std::size_t>(head.node)]) {
+      if (!arc_allowed.empty() && !arc_allowed[static_cast<std::size_t>(arc_index)]) continue;
       const Arc& arc = f.arcs[static_cast<std::size_t>(arc_index)];
       const Distance length = head.length + arc.length;
       // Within the first half the grown path is a start label of its own.
@@ -345,34 +357,48 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, d
   }
 }
 
+// What a branch-and-price node asks of its routes (all empty at the root: no restriction).
+struct NodeRestrictions {
+  std::vector<char> allowed;      // per local node, 0: on no route (its row's right-hand side is 0)
+  std::vector<char> covered;      // per local node, 1: on some route (its row is an equality)
+  std::vector<char> arc_allowed;  // per arc of the formulation, 0: on no route
+};
+
 // The ng-routes of largest reduced profit Σ profit_i − length_weight·length − μ (length_weight is 0
 // for the score bound, 1 for the distance bound). Exact rounds label from both depots
 // up to half the range and join the halves; heuristic rounds (`labels_per_node` > 0) label forward
-// only, keeping that many labels per node, and are never complete.
+// only, keeping that many labels per node, and are never complete. Only routes `restrictions`
+// allow are priced.
 Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit,
               double mu, double length_weight, bool shortcuts, int labels_per_node, const RouteBoundOptions& options,
-              const Deadline& deadline) {
+              const NodeRestrictions& restrictions, const Deadline& deadline) {
+  const std::vector<char>& allowed = restrictions.allowed;
+  const std::vector<char>& arc_allowed = restrictions.arc_allowed;
+  // Leaving a target out of a route may need an arc a restriction forbids: with arc restrictions
+  // every allowed target is priced, whatever its reduced profit.
+  const bool skip_unprofitable = shortcuts && arc_allowed.empty();
   Pricing result;
   const int end = f.end_node();
   std::vector<char> candidate(static_cast<std::size_t>(end + 1), 0);
   for (int t = 1; t <= f.num_targets(); ++t) {
-    candidate[static_cast<std::size_t>(t)] = !shortcuts || profit[static_cast<std::size_t>(t)] > kZeroProfit;
+    const auto at = static_cast<std::size_t>(t);
+    candidate[at] = (!skip_unprofitable || profit[at] > kZeroProfit) && (allowed.empty() || allowed[at]);
   }
   ImprovingRoutes found(options.columns_per_round);
   const bool bidirectional = labels_per_node == 0 && options.bidirectional;
   const Distance half = bidirectional ? 0.5 * f.range_limit : kInfinity;
-  const Labelling starts = grow_labels(f, ng, profit, mu, length_weight, candidate, PathSide::from_start, half,
-                                       labels_per_node, options.label_limit, deadline, found);
+  const Labelling starts = grow_labels(f, ng, profit, mu, length_weight, candidate, arc_allowed, PathSide::from_start,
+                                       half, labels_per_node, options.label_limit, deadline, found);
   result.labels = static_cast<long long>(starts.labels.size());
   if (starts.stopped) return result;
   Labelling ends;
   if (bidirectional) {
-    ends = grow_labels(f, ng, profit, mu, length_weight, candidate, PathSide::to_end, half, 0,
+    ends = grow_labels(f, ng, profit, mu, length_weight, candidate, arc_allowed, PathSide::to_end, half, 0,
                        options.label_limit - result.labels, deadline, found);
     result.labels += static_cast<long long>(ends.labels.size());
     if (ends.stopped) return result;
     bool stopped = false;
-    join_halves(f, ng, mu, length_weight, half, starts, ends, deadline, found, stopped);
+    join_halves(f, ng, mu, length_weight, half, arc_allowed, starts, ends, deadline, found, stopped);
     if (stopped) return result;
   }
   result.complete = !starts.truncated;
@@ -447,10 +473,28 @@ struct DistancePolicy {
 template <class Policy>
 class Master {
  public:
-  Master(const TopFormulation& f, const Policy& policy)
-      : f_(f), policy_(policy), model_(policy.shape(f)),
-        length_(flat_size(f.end_node() + 1, f.end_node() + 1), kInfinity) {
-    for (const Arc& arc : f.arcs) length_[flat_index(arc.tail, arc.head, f.end_node() + 1)] = arc.length;
+  // `slack_cost` > 0: rows may be covered, and routes beyond the fleet bought, at that cost
+  // without a route (RouteModel::Shape).
+  Master(const TopFormulation& f, const Policy& policy, double slack_cost = 0.0)
+      : f_(f), policy_(policy), model_(with_slack(policy.shape(f), slack_cost)),
+        length_(flat_size(f.end_node() + 1, f.end_node() + 1), kInfinity),
+        arc_of_(flat_size(f.end_node() + 1, f.end_node() + 1), -1) {
+    for (std::size_t a = 0; a < f.arcs.size(); ++a) {
+      const Arc& arc = f.arcs[a];
+      length_[flat_index(arc.tail, arc.head, f.end_node() + 1)] = arc.length;
+      arc_of_[flat_index(arc.tail, arc.head, f.end_node() + 1)] = static_cast<int>(a);
+    }
+  }
+
+  // The arc from `tail` to `head` (-1: none).
+  int arc(int tail, int head) const { return arc_of_[flat_index(tail, head, f_.end_node() + 1)]; }
+
+  // From now on only routes `restrictions` allow are usable (nullptr: every route). A route whose
+  // target set has a column is not added again, but while that column's order is unusable a
+  // usable order of the same targets takes its place.
+  void restrict_routes(const NodeRestrictions* restrictions) {
+    restrictions_ = restrictions;
+    for (std::size_t c = 0; c < routes_.size(); ++c) model_.set_route_usable(static_cast<int>(c), usable(routes_[c]));
   }
 
   // Adds the route unless the master has one with the same targets; true when added. When the
@@ -461,6 +505,12 @@ class Master {
     if (route.empty()) return false;
     const auto [known, inserted] = column_of_.try_emplace(key, static_cast<int>(routes_.size()));
     if (!inserted) {
+      auto& existing = routes_[static_cast<std::size_t>(known->second)];
+      if (restrictions_ != nullptr && !usable(existing) && usable(route)) {
+        existing = route;
+        model_.set_route_usable(known->second, true);
+        return true;
+      }
       if (Policy::kLengthWeight == 0.0) return false;
       const Distance length = route_length(route);
       const int column = known->second;
@@ -478,8 +528,10 @@ class Master {
       score += static_cast<double>(next - k) * static_cast<double>(f_.score[static_cast<std::size_t>(key[k])]);
       k = next;
     }
-    model_.add_route(std::move(rows), score, Policy::kLengthWeight == 0.0 ? 0.0 : route_length(route));
+    const Distance length = Policy::kLengthWeight == 0.0 ? 0.0 : route_length(route);
+    const int column = model_.add_route(std::move(rows), score, length);
     routes_.push_back(route);
+    if (restrictions_ != nullptr && !usable(route)) model_.set_route_usable(column, false);
     return true;
   }
 
@@ -510,6 +562,14 @@ class Master {
       column_of_.emplace(std::move(key), static_cast<int>(c));
     }
   }
+  // Bounds on how often the LP covers `target` (branch-and-price's restrictions).
+  void restrict_target(int target, double lower, double upper) {
+    model_.set_target_row_bounds(target - 1, lower, upper);
+  }
+  const std::vector<std::vector<int>>& routes() const { return routes_; }
+  const double* values() const { return model_.lp_values(); }
+  double slack() const { return model_.slack_value(); }
+
   // Routes the LP solution uses.
   std::vector<const std::vector<int>*> used_routes() const {
     std::vector<const std::vector<int>*> used;
@@ -521,6 +581,26 @@ class Master {
   }
 
  private:
+  static RouteModel::Shape with_slack(RouteModel::Shape shape, double slack_cost) {
+    shape.slack_cost = slack_cost;
+    return shape;
+  }
+  // Every target and every arc of the route is allowed.
+  bool usable(const std::vector<int>& route) const {
+    if (restrictions_ == nullptr) return true;
+    int at = 0;
+    for (std::size_t k = 0; k <= route.size(); ++k) {
+      const int next = k < route.size() ? route[k] : f_.end_node();
+      const auto& allowed = restrictions_->allowed;
+      if (k < route.size() && !allowed.empty() && !allowed[static_cast<std::size_t>(next)]) return false;
+      const int a = arc(at, next);
+      if (a < 0 || (!restrictions_->arc_allowed.empty() && !restrictions_->arc_allowed[static_cast<std::size_t>(a)])) {
+        return false;
+      }
+      at = next;
+    }
+    return true;
+  }
   Distance route_length(const std::vector<int>& route) const {
     const auto nodes = static_cast<std::size_t>(f_.end_node() + 1);
     Distance total = 0.0;
@@ -536,6 +616,8 @@ class Master {
   Policy policy_;
   RouteModel model_;
   std::vector<Distance> length_;  // arc lengths by (tail, head); +infinity where there is no arc
+  std::vector<int> arc_of_;       // arc indices by (tail, head); -1 where there is no arc
+  const NodeRestrictions* restrictions_ = nullptr;
   std::map<std::vector<int>, int> column_of_;  // target multiset -> column
   std::vector<std::vector<int>> routes_;
 };
@@ -576,28 +658,20 @@ nlohmann::json column_generation_json(const ColumnGeneration& run, double bound,
           {"time_s", run.time_s}};
 }
 
-// Column generation for either bound.
+// Column generation on the master as it stands, with the ng-sets as they stand (both change):
+// until the LP is optimal over the ng-routes the restrictions allow with an elementary solution,
+// the ng-sets are full, the bound meets the options' stop or the deadline comes. `result.bound`
+// on entry is kept unless a round proves a better one.
 template <class Policy>
-typename Policy::Bound generate_columns(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
-                                        const Policy& policy, const RouteBoundOptions& options,
-                                        const Deadline& deadline) {
-  const auto started = std::chrono::steady_clock::now();
-  typename Policy::Bound result;
-  result.bound = Policy::kStartBound;
+void run_column_generation(const TopFormulation& f, const Policy& policy, const RouteBoundOptions& options,
+                           const NodeRestrictions& restrictions, bool shortcuts, Master<Policy>& master,
+                           Neighbourhoods& ng, const Deadline& deadline, typename Policy::Bound& result) {
   const int targets = f.num_targets();
-  if (targets == 0) {
-    result.converged = result.elementary = true;
-    result.target_duals.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
-    result.bound = policy.without_targets();
-    return result;
-  }
-  Master<Policy> master(f, policy);
-  for (int t = 1; t <= targets; ++t) master.add({t});
-  for (const auto& route : start_routes) master.add(route);
-  Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
-  const bool shortcuts = shortcuts_hold(f);
   std::vector<double> duals(static_cast<std::size_t>(f.end_node() + 1), 0.0);  // π, 0 at the depots
   std::vector<double> profit = duals;                                           // σ p − π (σ = 1: score)
+  const auto row_rhs = [&](int t) {
+    return restrictions.allowed.empty() || restrictions.allowed[static_cast<std::size_t>(t)] ? 1.0 : 0.0;
+  };
 
   while (!deadline.expired()) {
     if (!master.solve(deadline)) {
@@ -605,20 +679,27 @@ typename Policy::Bound generate_columns(const TopFormulation& f, const std::vect
       break;
     }
     result.lp_value = master.value();
+    if (result.lp_value >= options.stop_at_lp) {
+      const auto used = master.used_routes();
+      if (std::all_of(used.begin(), used.end(), [](const auto* r) { return is_elementary(*r); })) {
+        result.reached_lp = true;
+        break;
+      }
+    }
     const double sigma = master.score_dual();
     double dual_total = 0.0;
     for (int t = 1; t <= targets; ++t) {
       duals[static_cast<std::size_t>(t)] = master.target_dual(t);
       profit[static_cast<std::size_t>(t)] =
           sigma * static_cast<double>(f.score[static_cast<std::size_t>(t)]) - duals[static_cast<std::size_t>(t)];
-      dual_total += duals[static_cast<std::size_t>(t)];
+      dual_total += row_rhs(t) * duals[static_cast<std::size_t>(t)];
     }
     const double mu = master.fleet_dual();
     // A quick heuristic round first; the exact one only when it finds nothing.
     Pricing pricing;
     if (options.heuristic_labels_per_node > 0) {
       pricing = price(f, ng, profit, mu, Policy::kLengthWeight, shortcuts, options.heuristic_labels_per_node, options,
-                      deadline);
+                      restrictions, deadline);
       ++result.heuristic_rounds;
       result.labels += pricing.labels;
       int added = 0;
@@ -626,7 +707,7 @@ typename Policy::Bound generate_columns(const TopFormulation& f, const std::vect
       if (added > 0) continue;
       if (deadline.expired()) break;
     }
-    pricing = price(f, ng, profit, mu, Policy::kLengthWeight, shortcuts, 0, options, deadline);
+    pricing = price(f, ng, profit, mu, Policy::kLengthWeight, shortcuts, 0, options, restrictions, deadline);
     ++result.rounds;
     result.labels += pricing.labels;
     if (!pricing.complete) {
@@ -669,8 +750,32 @@ typename Policy::Bound generate_columns(const TopFormulation& f, const std::vect
     }
     master.drop_non_elementary();
   }
+}
+
+// Column generation for either bound.
+template <class Policy>
+typename Policy::Bound generate_columns(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
+                                        const Policy& policy, const RouteBoundOptions& options,
+                                        const Deadline& deadline) {
+  const auto started = std::chrono::steady_clock::now();
+  typename Policy::Bound result;
+  result.bound = Policy::kStartBound;
+  const int targets = f.num_targets();
+  if (targets == 0) {
+    result.converged = result.elementary = true;
+    result.target_duals.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+    result.bound = policy.without_targets();
+    return result;
+  }
+  Master<Policy> master(f, policy);
+  for (int t = 1; t <= targets; ++t) master.add({t});
+  for (const auto& route : start_routes) master.add(route);
+  Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
+  run_column_generation(f, policy, options, NodeRestrictions{}, shortcuts_hold(f), master, ng, deadline, result);
   if (!result.converged && !result.reached_stop) result.stopped = true;
   result.columns = master.columns();
+  result.master_routes = master.routes();
+  result.neighbourhoods = ng.members();
   result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;
 }
@@ -703,6 +808,246 @@ ScoreBound compute_score_bound(const TopFormulation& f, const std::vector<std::v
 DistanceBound compute_distance_bound(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
                                      Score min_score, const RouteBoundOptions& options, const Deadline& deadline) {
   return generate_columns(f, start_routes, DistancePolicy{min_score}, options, deadline);
+}
+
+namespace {
+
+// A branch-and-price node: its decisions and the bound its parent left it.
+struct BranchNode {
+  double bound = kInfinity;
+  int depth = 0;
+  std::vector<int> forbidden;       // targets on no route
+  std::vector<int> covered;         // targets on some route
+  std::vector<int> forbidden_arcs;  // arcs between targets on no route
+  std::vector<int> required_arcs;   // arcs between targets on some route
+};
+
+// Heap order: best bound on top, the deeper first among equal bounds (it closes sooner).
+struct LowerBound {
+  bool operator()(const BranchNode& a, const BranchNode& b) const {
+    return a.bound < b.bound || (a.bound == b.bound && a.depth < b.depth);
+  }
+};
+
+// LP values at most this far from 0 or 1 count as integral.
+constexpr double kIntegral = 1e-6;
+
+// The node's decisions as pricing and the master read them. An arc i -> j on some route leaves
+// i no other way out and j no other way in, and both covered.
+NodeRestrictions restrictions_of(const TopFormulation& f, const BranchNode& node) {
+  const auto nodes = static_cast<std::size_t>(f.end_node() + 1);
+  NodeRestrictions restrictions;
+  restrictions.allowed.assign(nodes, 1);
+  restrictions.covered.assign(nodes, 0);
+  if (!node.forbidden_arcs.empty() || !node.required_arcs.empty()) restrictions.arc_allowed.assign(f.arcs.size(), 1);
+  for (const int t : node.forbidden) restrictions.allowed[static_cast<std::size_t>(t)] = 0;
+  for (const int t : node.covered) restrictions.covered[static_cast<std::size_t>(t)] = 1;
+  for (const int a : node.forbidden_arcs) restrictions.arc_allowed[static_cast<std::size_t>(a)] = 0;
+  for (const int a : node.required_arcs) {
+    const Arc& kept = f.arcs[static_cast<std::size_t>(a)];
+    for (const int other : f.arcs_out[static_cast<std::size_t>(kept.tail)]) {
+      if (other != a) restrictions.arc_allowed[static_cast<std::size_t>(other)] = 0;
+    }
+    for (const int other : f.arcs_in[static_cast<std::size_t>(kept.head)]) {
+      if (other != a) restrictions.arc_allowed[static_cast<std::size_t>(other)] = 0;
+    }
+    restrictions.covered[static_cast<std::size_t>(kept.tail)] = 1;
+    restrictions.covered[static_cast<std::size_t>(kept.head)] = 1;
+  }
+  return restrictions;
+}
+
+// What to branch on at a node whose LP is optimal: the target covered most fractionally, else
+// the arc between targets flown most fractionally. With both integral, elementary routes are
+// whole (each target's neighbours on its routes are fixed): `whole` says the LP is a solution.
+struct BranchChoice {
+  int target = -1;
+  int arc = -1;
+  bool whole = false;
+};
+
+template <class Policy>
+BranchChoice choose_branch(const TopFormulation& f, const Master<Policy>& master, bool elementary) {
+  const auto nodes = static_cast<std::size_t>(f.end_node() + 1);
+  std::vector<double> cover(nodes, 0.0);
+  std::vector<double> flow(f.arcs.size(), 0.0);
+  bool whole = master.slack() <= kIntegral && elementary;
+  const double* values = master.values();
+  for (std::size_t c = 0; c < master.routes().size(); ++c) {
+    if (values[c] <= kUsedColumn) continue;
+    if (values[c] < 1.0 - kIntegral) whole = false;
+    const std::vector<int>& route = master.routes()[c];
+    for (std::size_t k = 0; k < route.size(); ++k) {
+      cover[static_cast<std::size_t>(route[k])] += values[c];
+      if (k + 1 < route.size()) flow[static_cast<std::size_t>(master.arc(route[k], route[k + 1]))] += values[c];
+    }
+  }
+  BranchChoice choice;
+  double most_fractional = kIntegral;
+  for (int t = 1; t <= f.num_targets(); ++t) {
+    const double fraction = std::min(cover[static_cast<std::size_t>(t)], 1.0 - cover[static_cast<std::size_t>(t)]);
+    if (fraction > most_fractional) {
+      most_fractional = fraction;
+      choice.target = t;
+    }
+  }
+  if (choice.target >= 0) return choice;
+  for (std::size_t a = 0; a < f.arcs.size(); ++a) {
+    const double fraction = std::min(flow[a], 1.0 - flow[a]);
+    if (fraction > most_fractional) {
+      most_fractional = fraction;
+      choice.arc = static_cast<int>(a);
+    }
+  }
+  choice.whole = choice.arc < 0 && whole;
+  return choice;
+}
+
+}  // namespace
+
+ScoreBranching branch_on_targets(const TopFormulation& f, const ScoreBound& root, Score incumbent,
+                                 const BranchingOptions& branching, const RouteBoundOptions& options,
+                                 const Deadline& deadline) {
+  const auto started = std::chrono::steady_clock::now();
+  ScoreBranching result;
+  result.incumbent = incumbent;
+  result.bound = root.bound;
+  const auto threshold = [&] {
+    const double next = static_cast<double>(result.incumbent + branching.step);
+    return next - branching.relative_margin * std::max(1.0, next);
+  };
+  if (!std::isfinite(root.bound)) return result;
+  if (f.num_targets() == 0 || root.bound < threshold()) {
+    result.proven = true;
+    return result;
+  }
+  const ScorePolicy policy;
+  double total_score = 0.0;
+  for (int t = 1; t <= f.num_targets(); ++t) total_score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
+  Master<ScorePolicy> master(f, policy, total_score + 1.0);
+  for (const auto& route : root.master_routes) master.add(route);
+  Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
+  for (std::size_t v = 0; v < root.neighbourhoods.size(); ++v) {
+    for (const int u : root.neighbourhoods[v]) ng.add(static_cast<int>(v), u);
+  }
+  const bool shortcuts = shortcuts_hold(f);
+
+  std::vector<BranchNode> open{BranchNode{root.bound, 0, {}, {}, {}, {}}};
+  double closed_bound = -kInfinity;  // the best bound of a leaf it closed (pruned, solved or unresolved)
+  const auto close = [&](double bound) { closed_bound = std::max(closed_bound, bound); };
+  NodeRestrictions restrictions;
+  while (!open.empty()) {
+    if (deadline.expired() || result.nodes >= branching.node_limit) {
+      result.stopped = true;
+      break;
+    }
+    std::pop_heap(open.begin(), open.end(), LowerBound{});
+    BranchNode node = std::move(open.back());
+    open.pop_back();
+    if (node.bound < threshold()) {
+      close(node.bound);
+      continue;
+    }
+    // Undo the last node's rows, then make this node's.
+    for (std::size_t t = 1; t < restrictions.allowed.size(); ++t) {
+      if (!restrictions.allowed[t] || restrictions.covered[t]) {
+        master.restrict_target(static_cast<int>(t), -kInfinity, 1.0);
+      }
+    }
+    restrictions = restrictions_of(f, node);
+    for (std::size_t t = 1; t < restrictions.allowed.size(); ++t) {
+      if (!restrictions.allowed[t]) master.restrict_target(static_cast<int>(t), -kInfinity, 0.0);
+      if (restrictions.covered[t]) master.restrict_target(static_cast<int>(t), 1.0, 1.0);
+    }
+    master.restrict_routes(&restrictions);
+    RouteBoundOptions node_options = options;
+    node_options.stop_below = threshold();
+    node_options.stop_at_lp = threshold();
+    ScoreBound priced;
+    priced.bound = node.bound;
+    run_column_generation(f, policy, node_options, restrictions, shortcuts, master, ng, deadline, priced);
+    ++result.nodes;
+    result.labels += priced.labels;
+    result.max_depth = std::max(result.max_depth, node.depth);
+    node.bound = std::min(node.bound, priced.bound);
+    if (node.bound < threshold()) {
+      close(node.bound);
+      continue;
+    }
+    if (!priced.converged && !priced.reached_lp) {
+      if (deadline.expired()) {
+        open.push_back(std::move(node));
+        std::push_heap(open.begin(), open.end(), LowerBound{});
+        result.stopped = true;
+        break;
+      }
+      // Pricing gave up at its label limit: the node keeps its bound, unbranched.
+      ++result.unresolved;
+      close(node.bound);
+      continue;
+    }
+    const BranchChoice choice = choose_branch(f, master, priced.elementary || priced.reached_lp);
+    if (choice.target < 0 && choice.arc < 0) {
+      close(node.bound);
+      if (!choice.whole) {
+        // Integral flows over non-elementary routes at full ng-sets: branching ends here.
+        ++result.unresolved;
+        continue;
+      }
+      std::vector<std::vector<int>> used;
+      Score score = 0;
+      const double* values = master.values();
+      for (std::size_t c = 0; c < master.routes().size(); ++c) {
+        if (values[c] <= kUsedColumn) continue;
+        used.push_back(master.routes()[c]);
+        for (const int t : used.back()) score += f.score[static_cast<std::size_t>(t)];
+      }
+      if (score > result.incumbent) {
+        result.incumbent = score;
+        result.solution = std::move(used);
+      }
+      continue;
+    }
+    ++(choice.target >= 0 ? result.target_branches : result.arc_branches);
+    if (priced.reached_lp) ++result.early_branches;
+    for (const bool on_a_route : {false, true}) {
+      BranchNode child = node;
+      child.depth = node.depth + 1;
+      if (choice.target >= 0) {
+        (on_a_route ? child.covered : child.forbidden).push_back(choice.target);
+      } else {
+        (on_a_route ? child.required_arcs : child.forbidden_arcs).push_back(choice.arc);
+      }
+      open.push_back(std::move(child));
+      std::push_heap(open.begin(), open.end(), LowerBound{});
+    }
+  }
+  result.open = static_cast<int>(open.size());
+  double open_bound = -kInfinity;
+  for (const BranchNode& node : open) open_bound = std::max(open_bound, node.bound);
+  result.bound = std::min(root.bound, std::max(closed_bound, open_bound));
+  result.proven = open.empty() && result.unresolved == 0;
+  result.columns = master.columns();
+  result.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return result;
+}
+
+nlohmann::json ScoreBranching::to_json() const {
+  return {{"incumbent", incumbent},
+          {"proven", proven},
+          {"bound", std::isfinite(bound) ? nlohmann::json(bound) : nlohmann::json(nullptr)},
+          {"nodes", nodes},
+          {"open", open},
+          {"unresolved", unresolved},
+          {"max_depth", max_depth},
+          {"target_branches", target_branches},
+          {"arc_branches", arc_branches},
+          {"early_branches", early_branches},
+          {"columns", columns},
+          {"labels", labels},
+          {"stopped", stopped},
+          {"solution_found", !solution.empty()},
+          {"time_s", time_s}};
 }
 
 RoutePrices ScoreBound::prices(const TopFormulation& f) const {

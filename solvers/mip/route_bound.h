@@ -40,6 +40,9 @@ struct RouteBoundOptions {
   double stop_below = -std::numeric_limits<double>::infinity();
   // The distance bound's counterpart: stop as soon as the lower bound is at least this.
   double stop_above = std::numeric_limits<double>::infinity();
+  // Score bound only: stop as soon as the master's LP over elementary routes reaches this. No
+  // more pricing can then take the bound below it (branch-and-price branches there instead).
+  double stop_at_lp = std::numeric_limits<double>::infinity();
 };
 
 // A dual point priced on routes: the reduced profit of route r is
@@ -56,6 +59,7 @@ struct ColumnGeneration {
   bool converged = false;     // the master LP is optimal over all ng-routes
   bool elementary = false;    // ... and its solution uses elementary routes only
   bool reached_stop = false;  // stopped early: the bound met the options' stop value
+  bool reached_lp = false;    // stopped early: an elementary LP solution met options.stop_at_lp
   double lp_value = 0.0;      // last master LP value
   int rounds = 0;             // exact pricing rounds
   int heuristic_rounds = 0;
@@ -70,6 +74,10 @@ struct ColumnGeneration {
   std::vector<double> target_duals;
   double fleet_dual = 0.0;
   double score_dual = 0.0;
+  // Where branching goes on from: the master's routes and the ng-sets N(v) per local node as the
+  // run left them (v first, then the targets in the order they joined).
+  std::vector<std::vector<int>> master_routes;
+  std::vector<std::vector<int>> neighbourhoods;
 };
 
 // The score bound (compute_score_bound): every route r has p(r) − π(r) − μ <= 0 and
@@ -106,5 +114,44 @@ ScoreBound compute_score_bound(const TopFormulation& formulation, const std::vec
 DistanceBound compute_distance_bound(const TopFormulation& formulation,
                                      const std::vector<std::vector<int>>& start_routes, Score min_score,
                                      const RouteBoundOptions& options, const Deadline& deadline);
+
+// Branch-and-price on the score bound (docs/mip.md, "Branch-and-price"): when the route LP at the
+// root still allows a better score than the incumbent's, branch on the target the LP covers most
+// fractionally, "on no route" against "on some route" (Boussier, Feillet and Gendreau 2007), and
+// price each node's LP with the same ng-route column generation, the root's columns and ng-sets
+// carried over. "On some route" makes the target's row an equality; a fleet slack at a cost above
+// any score keeps the LP feasible, so a node the fleet cannot serve prices out below the
+// threshold. A node is pruned when its bound is below the next score step; an LP solution that
+// packs elementary routes is a solution, and raises the step. Nodes are taken best bound first.
+struct ScoreBranching {
+  Score incumbent = 0;     // the best score known: the start's, or the best solution met
+  bool proven = false;     // every node was pruned: no solution scores more than `incumbent`
+  double bound = std::numeric_limits<double>::infinity();  // no solution scores more
+  int nodes = 0;           // nodes whose column generation ran
+  int open = 0;            // nodes left when it stopped
+  int unresolved = 0;      // nodes it could not branch on or price exactly (their bound stays)
+  int max_depth = 0;
+  int target_branches = 0;  // nodes branched on a target ...
+  int arc_branches = 0;     // ... and on an arc between targets (the targets' cover was integral)
+  int early_branches = 0;   // nodes branched before pricing converged: their elementary LP reached the step
+  int columns = 0;         // columns in the master at the end
+  long long labels = 0;
+  bool stopped = false;    // the deadline or the node limit came first
+  double time_s = 0.0;
+  // The best solution met in the tree, scoring more than the start (local numbering; empty: none).
+  std::vector<std::vector<int>> solution;
+  nlohmann::json to_json() const;
+};
+
+struct BranchingOptions {
+  Score step = 1;                   // scores differ by multiples of this
+  double relative_margin = 0.0;     // a node is pruned below (incumbent + step)·(1 − margin)
+  long long node_limit = 1'000'000;
+};
+
+// Needs `root` from compute_score_bound (its routes and ng-sets); `incumbent` is the start's score.
+ScoreBranching branch_on_targets(const TopFormulation& formulation, const ScoreBound& root, Score incumbent,
+                                 const BranchingOptions& branching, const RouteBoundOptions& options,
+                                 const Deadline& deadline);
 
 }  // namespace uavcover::mip

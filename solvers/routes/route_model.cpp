@@ -44,12 +44,16 @@ void RouteModel::set_length(int route, Distance length) {
   column.length = length;
   column.cost = shape_.target_rows == TargetRows::coverage ? 0.0 : -shape_.score_weight * column.score;
   if (shape_.length_weight != 0.0) column.cost += shape_.length_weight * length;
-  if (lp_) lp_->setObjCoeff(route, column.cost);
+  if (lp_) lp_->setObjCoeff(lp_column(route), column.cost);
 }
 
 void RouteModel::remove_routes(const std::vector<int>& routes) {
   if (routes.empty()) return;
-  if (lp_) lp_->deleteCols(static_cast<int>(routes.size()), routes.data());
+  if (lp_) {
+    std::vector<int> lp_columns;
+    for (int route : routes) lp_columns.push_back(lp_column(route));
+    lp_->deleteCols(static_cast<int>(lp_columns.size()), lp_columns.data());
+  }
   for (auto it = routes.rbegin(); it != routes.rend(); ++it) columns_.erase(columns_.begin() + *it);
 }
 
@@ -71,6 +75,12 @@ void RouteModel::load_lp() {
   lp_->messageHandler()->setLogLevel(0);
   // New columns leave the last basis primal feasible: primal simplex goes on from it.
   lp_->setHintParam(OsiDoDualInResolve, false, OsiHintDo);
+  for (int row = 0; row < slack_columns(); ++row) {
+    // Rows 0 .. targets − 1 are covered by +1; the fleet row gets −1 (more routes allowed).
+    CoinPackedVector slack;
+    slack.insert(row, row < shape_.targets ? 1.0 : -1.0);
+    lp_->addCol(slack, 0.0, COIN_DBL_MAX, shape_.slack_cost);
+  }
   for (const Column& column : columns_) add_to_lp(column);
 }
 
@@ -100,9 +110,30 @@ bool RouteModel::solve_lp(const Deadline& deadline) {
   return lp_->isProvenOptimal();
 }
 
+void RouteModel::set_target_row_bounds(int row, double lower, double upper) {
+  if (!lp_) load_lp();
+  lp_->setRowBounds(row, lower, upper);
+  if (covered_row_.empty()) covered_row_.assign(static_cast<std::size_t>(shape_.targets), 0);
+  covered_row_[static_cast<std::size_t>(row)] = lower > -COIN_DBL_MAX ? 1 : 0;
+}
+
+void RouteModel::set_route_usable(int route, bool usable) {
+  if (!lp_) load_lp();
+  lp_->setColUpper(lp_column(route), usable ? COIN_DBL_MAX : 0.0);
+}
+
 double RouteModel::lp_cost() const { return lp_->getObjValue(); }
-const double* RouteModel::lp_values() const { return lp_->getColSolution(); }
-double RouteModel::target_dual(int row) const { return std::max(0.0, -lp_->getRowPrice()[row]); }
+const double* RouteModel::lp_values() const { return lp_->getColSolution() + lp_column(0); }
+double RouteModel::slack_value() const {
+  double total = 0.0;
+  for (int column = 0; column < slack_columns(); ++column) total += lp_->getColSolution()[column];
+  return total;
+}
+double RouteModel::target_dual(int row) const {
+  const double dual = -lp_->getRowPrice()[row];
+  const bool covered = !covered_row_.empty() && covered_row_[static_cast<std::size_t>(row)];
+  return covered ? dual : std::max(0.0, dual);
+}
 double RouteModel::fleet_dual() const { return std::max(0.0, -lp_->getRowPrice()[shape_.targets]); }
 double RouteModel::score_dual() const {
   return shape_.min_score ? std::max(0.0, lp_->getRowPrice()[shape_.targets + 1]) : 0.0;

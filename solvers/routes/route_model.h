@@ -44,6 +44,11 @@ class RouteModel {
     double length_weight = 0.0;
     std::optional<double> min_score;    // the score row's lower bound (packing only)
     std::vector<double> target_scores;  // coverage only: the score z_i earns, per target row
+    // LP only, > 0: slack columns first, one per target row that covers it without a route and
+    // one that buys routes beyond `fleet`, each at this cost per unit. They keep the LP feasible
+    // when target rows are made to be covered (branch-and-price); with a cost above any route's
+    // worth they change the LP only where no packing meets the rows.
+    double slack_cost = 0.0;
   };
 
   // A route column: the target rows it visits, a row repeated once per visit; in flight order or
@@ -72,13 +77,20 @@ class RouteModel {
   void remove_routes(const std::vector<int>& routes);
 
   // --- The LP (packing rows only) ---
+  // Bounds of a target row in the LP (packing: [-inf, 1] until set): [1, 1] makes the row's
+  // target covered, [-inf, 0] keeps it off every route.
+  void set_target_row_bounds(int row, double lower, double upper);
+  // A route the LP may use (the default) or not (its value is held at 0).
+  void set_route_usable(int route, bool usable);
   // False when it is not proven optimal (also when the deadline cut it short). Later solves start
   // from the last basis, by primal simplex (new columns keep it primal feasible).
   bool solve_lp(const Deadline& deadline);
   double lp_cost() const;  // the minimised cost of the last LP solution
-  const double* lp_values() const;
-  // Non-negative duals of the last LP: π_i of a target row, μ of the fleet row (both priced as
-  // costs saved per unit of row) and σ of the score row (0 without one).
+  const double* lp_values() const;  // per route column
+  double slack_value() const;  // the slack columns' total (0 without them)
+  // Duals of the last LP: π_i of a target row, μ of the fleet row (both priced as costs saved per
+  // unit of row) and σ of the score row (0 without one). Non-negative, except π_i of a row whose
+  // lower bound was set (its sign is free).
   double target_dual(int row) const;
   double fleet_dual() const;
   double score_dual() const;
@@ -109,6 +121,9 @@ class RouteModel {
 
  private:
   int fleet_row() const;
+  // LP column of a route: after the slack columns when there are any.
+  int slack_columns() const { return shape_.slack_cost > 0.0 ? shape_.targets + 1 : 0; }
+  int lp_column(int route) const { return route + slack_columns(); }
   void load_lp();
   void add_to_lp(const Column& column);
 
@@ -116,6 +131,7 @@ class RouteModel {
   std::vector<Column> columns_;
   std::optional<OsiClpSolverInterface> lp_;  // built on the first solve_lp
   bool lp_solved_once_ = false;
+  std::vector<char> covered_row_;  // target rows whose lower bound was set (their dual is free)
 };
 
 }  // namespace uavcover

@@ -21,3 +21,7 @@ uavcover_add_test(test_orienteering
 uavcover_add_test(test_completion_bound
   SOURCES test_completion_bound.cpp
   DEPENDS uavcover_solvers)
+# Branch-and-price on the route LP against the exact DP.
+uavcover_add_test(test_branch_and_price
+  SOURCES test_branch_and_price.cpp
+  DEPENDS uavcover_solvers uavcover_validation)

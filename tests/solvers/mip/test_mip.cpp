@@ -302,6 +302,7 @@ TEST(Mip, DetailsHoldOnlyTheDocumentedKeys) {
   const std::set<std::string> documented = {
       "step_times_s", "stopped_in", "reachable_targets", "arcs", "conflict_pairs", "warm_start", "route_bound",
       "route_bound_below_start", "fleet_edge_bound", "fleet_edge_bound_below_start", "route_enumeration",
+      "branch_and_price",
       "route_bound_cap", "distance_route_bound",
       "distance_bound_enumeration", "route_bound_distance_phase", "distance_enumeration", "bound", "optimal", "gap",
       "nodes", "cuts", "separation_calls", "rejected_incumbents", "root_lp_bound", "phase", "repaired",

@@ -20,6 +20,7 @@
 #include "solvers/mip/route_bound.h"
 #include "solvers/mip/route_enumeration.h"
 #include "solvers/mip/top_formulation.h"
+#include "tests/solvers/mip/mip_oracle.h"
 #include "tests/solvers/tiny_instance.h"
 #include "validation/validator.h"
 
@@ -30,16 +31,10 @@ using mip::DistanceBound;
 using mip::ScoreBound;
 using mip::RouteBoundOptions;
 using testing::make_instance;
+using testing::optimal_objective;
+using testing::optimum;
 using testing::random_spec;
-
-Objective optimal_objective(const Instance& instance) {
-  SolveContext context;
-  const SolveResult result = make_exact_dp_solver({})->solve(instance, context);
-  EXPECT_TRUE(result.stats.optimal);
-  return objective(instance, result.solution);
-}
-
-Score optimum(const Instance& instance) { return optimal_objective(instance).score; }
+using testing::validated_score;
 
 ScoreBound bound_of(const Instance& instance, RouteBoundOptions options = {}, Deadline deadline = Deadline()) {
   return mip::compute_score_bound(mip::build_formulation(instance), {}, options, deadline);
@@ -140,14 +135,6 @@ TEST(RouteBound, StartRoutesJoinTheMaster) {
 }
 
 // The packing's routes in instance numbering, checked by the validator; returns the validated score.
-Score validated_score(const Instance& instance, const mip::TopFormulation& formulation,
-                      const std::vector<std::vector<int>>& routes) {
-  ClaimedSolution claimed;
-  for (const Route& route : mip::global_routes(formulation, routes).routes) claimed.routes.push_back(route.targets);
-  const ValidationReport report = validate_solution(instance, claimed);
-  EXPECT_TRUE(report.ok()) << report.summary();
-  return report.score;
-}
 
 TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
   Rng rng(2024);

@@ -149,7 +149,8 @@ TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
             R"("pool_interval":50,"pool_nodes":50,)"
             R"("restart_after":0,"rho":0.2,"ruin_fraction":0.3,"score_exponent":1.0,"stall_iterations":0})");
   EXPECT_EQ(defaults.mip.to_json().dump(),
-            R"({"cbc_cuts":false,"connectivity_cuts":true,"distance_phase":true,"enumeration_labels":3000000,)"
+            R"({"branch_and_price":true,"cbc_cuts":false,"connectivity_cuts":true,"distance_phase":true,)"
+            R"("enumeration_labels":3000000,)"
             R"("fleet_edge_bound":false,"incompatibility_cuts":true,)"
             R"("log":false,"orienteering_model":true,"route_bound":true,"route_bound_share":0.5,)"
             R"("route_enumeration":true,"warm_start":true,"warm_start_iterations":100,"warm_start_solver":"mmas-ls"})");

@@ -88,6 +88,42 @@ TEST(RouteModel, ColumnsAddedAfterASolveEnterTheNextOne) {
   EXPECT_NEAR(-model.lp_cost(), 3.0, 1e-9);
 }
 
+TEST(RouteModel, BranchingRowsAndUnusableRoutesKeepTheLpFeasibleThroughItsSlack) {
+  // One UAV; A serves targets 0 and 1 (score 5), B target 2 (score 4), C targets 0 and 2 (score 6).
+  // With the slack columns (cost 100), an unbranched LP never uses them: C alone, 6.
+  RouteModel::Shape shape = packing_shape(3, 1);
+  shape.slack_cost = 100.0;
+  RouteModel model(shape);
+  add_all(model, {{{0, 1}, 5.0, 3.0}, {{2}, 4.0, 2.0}, {{0, 2}, 6.0, 4.0}});
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 6.0, 1e-9);
+  EXPECT_NEAR(model.slack_value(), 0.0, 1e-9);
+  EXPECT_NEAR(model.lp_values()[2], 1.0, 1e-9);
+  // Target 1 on some route: only A covers it, so A (5) is the LP; its row's dual may be negative
+  // and the duals still give the LP value with a right-hand side of 1.
+  model.set_target_row_bounds(1, 1.0, 1.0);
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 5.0, 1e-9);
+  EXPECT_NEAR(model.lp_values()[0], 1.0, 1e-9);
+  expect_score_duals_certify(model, 5.0);
+  // A unusable too: nothing covers target 1 but its slack, which costs more than any score.
+  model.set_route_usable(0, false);
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(model.slack_value(), 1.0, 1e-9);
+  EXPECT_NEAR(-model.lp_cost(), 6.0 - 100.0, 1e-9);
+  // Undone, the first LP comes back.
+  model.set_route_usable(0, true);
+  model.set_target_row_bounds(1, -COIN_DBL_MAX, 1.0);
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 6.0, 1e-9);
+  expect_score_duals_certify(model, 6.0);
+  // Target 0 on no route: B alone, 4.
+  model.set_target_row_bounds(0, -COIN_DBL_MAX, 0.0);
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 4.0, 1e-9);
+  EXPECT_NEAR(model.lp_values()[1], 1.0, 1e-9);
+}
+
 TEST(RouteModel, DistanceLpDualsCertifyTheShortestMixAtTheScore) {
   // min length with score >= 3: B alone (score 3, length 4). Dual feasibility for the distance LP:
   // σ score(r) − π(r) − μ <= length(r); strong duality: σ·3 − Σ π − m μ = 4.
