@@ -202,6 +202,8 @@ class ProofPipeline {
     options.label_limit = params_.enumeration_labels;
     return options;
   }
+  // The routes (local numbering) become the incumbent when they encode as a solution; its objective.
+  std::optional<Objective> take_incumbent(const std::vector<std::vector<int>>& routes);
   void prove_distance(std::vector<double> solution, long long nodes, double time_s, const char* method);
   void accept_packing(const mip::RoutePacking& packing, Distance limit, double time_s);
   PhaseSetup phase_setup();
@@ -307,14 +309,19 @@ std::optional<ScoreEnumerationReport> ProofPipeline::score_enumeration() {
   // A better solution than the start (its routes were enumerated, so they fit the range), and an
   // optimal one: every solution scoring at least the target has all its routes in the listing, so
   // none scores more than the packing's optimum.
-  std::vector<double> better;
-  if (mip::encode_solution(f_, instance_, mip::global_routes(f_, packing.routes), better)) {
-    state_.incumbent = std::move(better);
-    state_.incumbent_score = score_of(f_, state_.incumbent);
+  report.better_start = take_incumbent(packing.routes);
+  if (report.better_start) {
     state_.score_cap = std::min(state_.score_cap, std::max(state_.incumbent_score, packing.best_score));
-    report.better_start = Objective{state_.incumbent_score, distance_of(f_, state_.incumbent.data())};
   }
   return report;
+}
+
+std::optional<Objective> ProofPipeline::take_incumbent(const std::vector<std::vector<int>>& routes) {
+  std::vector<double> encoded;
+  if (!mip::encode_solution(f_, instance_, mip::global_routes(f_, routes), encoded)) return std::nullopt;
+  state_.incumbent = std::move(encoded);
+  state_.incumbent_score = score_of(f_, state_.incumbent);
+  return Objective{state_.incumbent_score, distance_of(f_, state_.incumbent.data())};
 }
 
 std::optional<ScoreBranchingReport> ProofPipeline::score_branching() {
@@ -330,15 +337,9 @@ std::optional<ScoreBranchingReport> ProofPipeline::score_branching() {
   report.branching = mip::branch_on_targets(f_, *state_.route_bound, state_.incumbent_score, branching,
                                             mip::RouteBoundOptions{}, stage_deadline());
   const mip::ScoreBranching& tree = report.branching;
-  if (!tree.solution.empty()) {
-    // The tree's routes were priced within the range; encode_solution checks them once more.
-    std::vector<double> better;
-    if (mip::encode_solution(f_, instance_, mip::global_routes(f_, tree.solution), better) &&
-        score_of(f_, better) > state_.incumbent_score) {
-      state_.incumbent = std::move(better);
-      state_.incumbent_score = score_of(f_, state_.incumbent);
-      report.better_start = Objective{state_.incumbent_score, distance_of(f_, state_.incumbent.data())};
-    }
+  // The tree's routes were priced within the range; encode_solution checks them once more.
+  if (!tree.solution.empty() && tree.incumbent > state_.incumbent_score) {
+    report.better_start = take_incumbent(tree.solution);
   }
   if (tree.proven && state_.incumbent_score >= tree.incumbent) {
     state_.score_cap = state_.incumbent_score;  // proven: nothing reaches the next score step
