@@ -867,7 +867,8 @@ struct BranchChoice {
 };
 
 template <class Policy>
-BranchChoice choose_branch(const TopFormulation& f, const Master<Policy>& master, bool elementary) {
+BranchChoice choose_branch(const TopFormulation& f, const Master<Policy>& master, const BranchNode& node,
+                           const NodeRestrictions& decided, bool elementary) {
   const auto nodes = static_cast<std::size_t>(f.end_node() + 1);
   std::vector<double> cover(nodes, 0.0);
   std::vector<double> flow(f.arcs.size(), 0.0);
@@ -884,8 +885,11 @@ BranchChoice choose_branch(const TopFormulation& f, const Master<Policy>& master
   }
   BranchChoice choice;
   double most_fractional = kIntegral;
+  // A target or arc already decided is never branched on again (a slack may leave its cover short).
   for (int t = 1; t <= f.num_targets(); ++t) {
-    const double fraction = std::min(cover[static_cast<std::size_t>(t)], 1.0 - cover[static_cast<std::size_t>(t)]);
+    const auto at = static_cast<std::size_t>(t);
+    if (!decided.allowed[at] || decided.covered[at]) continue;
+    const double fraction = std::min(cover[at], 1.0 - cover[at]);
     if (fraction > most_fractional) {
       most_fractional = fraction;
       choice.target = t;
@@ -893,6 +897,10 @@ BranchChoice choose_branch(const TopFormulation& f, const Master<Policy>& master
   }
   if (choice.target >= 0) return choice;
   for (std::size_t a = 0; a < f.arcs.size(); ++a) {
+    const bool fixed = (!decided.arc_allowed.empty() && !decided.arc_allowed[a]) ||
+                       std::find(node.required_arcs.begin(), node.required_arcs.end(), static_cast<int>(a)) !=
+                           node.required_arcs.end();
+    if (fixed) continue;
     const double fraction = std::min(flow[a], 1.0 - flow[a]);
     if (fraction > most_fractional) {
       most_fractional = fraction;
@@ -986,11 +994,11 @@ ScoreBranching branch_on_targets(const TopFormulation& f, const ScoreBound& root
       close(node.bound);
       continue;
     }
-    const BranchChoice choice = choose_branch(f, master, priced.elementary || priced.reached_lp);
+    const BranchChoice choice = choose_branch(f, master, node, restrictions, priced.elementary || priced.reached_lp);
     if (choice.target < 0 && choice.arc < 0) {
-      close(node.bound);
       if (!choice.whole) {
         // Integral flows over non-elementary routes at full ng-sets: branching ends here.
+        close(node.bound);
         ++result.unresolved;
         continue;
       }
@@ -1005,6 +1013,14 @@ ScoreBranching branch_on_targets(const TopFormulation& f, const ScoreBound& root
       if (score > result.incumbent) {
         result.incumbent = score;
         result.solution = std::move(used);
+      }
+      if (priced.converged) {
+        close(node.bound);  // the node's LP optimum is this solution: nothing in it scores more
+      } else {
+        // Pricing stopped early at the old step: the node may still hold a better solution, so it
+        // goes back, to be priced against the new step.
+        open.push_back(std::move(node));
+        std::push_heap(open.begin(), open.end(), LowerBound{});
       }
       continue;
     }

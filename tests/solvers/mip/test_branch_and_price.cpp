@@ -4,6 +4,7 @@
 // agrees with the exact DP.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -87,6 +88,34 @@ TEST(BranchAndPrice, FindsAndProvesTheOptimumFromAnyStart) {
   EXPECT_GE(found, 30) << "too few runs found a better solution in the tree";
   EXPECT_GE(by_arc, 3) << "too few runs branched on arcs";
   EXPECT_GE(by_target, 2) << "too few runs branched on targets";
+}
+
+TEST(BranchAndPrice, FromAStarvedRootItStillFindsTheOptimum) {
+  // A root cut short after one column: the first node's LP over the singletons is often whole and
+  // at the step at once, before any pricing. That solution may be poor; the node must be priced
+  // again against the raised step rather than closed.
+  Rng rng(1717);
+  int whole_first = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 8 + static_cast<int>(rng.below(7))));
+    const Score best = optimum(instance);
+    const mip::TopFormulation formulation = mip::build_formulation(instance);
+    // One exact round and no column from it: the master holds the singletons alone.
+    RouteBoundOptions starved;
+    starved.heuristic_labels_per_node = 0;
+    starved.stop_below = std::numeric_limits<double>::infinity();
+    const ScoreBound root = mip::compute_score_bound(formulation, {}, starved, Deadline());
+    ASSERT_TRUE(std::isfinite(root.bound)) << "trial " << trial;
+    const ScoreBranching tree = mip::branch_on_targets(formulation, root, 0, branching_for(instance), {}, Deadline());
+    ASSERT_TRUE(tree.proven) << "trial " << trial;
+    EXPECT_EQ(tree.incumbent, best) << "trial " << trial;
+    if (best > 0) {
+      EXPECT_EQ(validated_score(instance, formulation, tree.solution), best) << "trial " << trial;
+    }
+    // The best m singletons fall short of the optimum: the first solution was not the last.
+    whole_first += tree.nodes >= 2 ? 1 : 0;
+  }
+  EXPECT_GE(whole_first, 20);
 }
 
 TEST(BranchAndPrice, CutShortItStillBounds) {
