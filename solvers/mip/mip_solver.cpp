@@ -202,6 +202,11 @@ class ProofPipeline {
     options.label_limit = params_.enumeration_labels;
     return options;
   }
+  // There is a start, a finite route bound to go on from, a score step left above the start and time.
+  bool route_bound_leaves_gap() const {
+    return !state_.incumbent.empty() && state_.route_bound && std::isfinite(state_.route_bound->bound) &&
+           state_.score_cap > state_.incumbent_score && !context_.deadline.expired();
+  }
   // The routes (local numbering) become the incumbent when they encode as a solution; its objective.
   std::optional<Objective> take_incumbent(const std::vector<std::vector<int>>& routes);
   void prove_distance(std::vector<double> solution, long long nodes, double time_s, const char* method);
@@ -291,11 +296,7 @@ std::optional<FleetEdgeBoundReport> ProofPipeline::fleet_edge_bound() {
 }
 
 std::optional<ScoreEnumerationReport> ProofPipeline::score_enumeration() {
-  const bool have_start = !state_.incumbent.empty();
-  if (!params_.route_enumeration || !have_start || !state_.route_bound || state_.score_cap <= state_.incumbent_score ||
-      !std::isfinite(state_.route_bound->bound) || context_.deadline.expired()) {
-    return std::nullopt;
-  }
+  if (!params_.route_enumeration || !route_bound_leaves_gap()) return std::nullopt;
   ScoreEnumerationReport report;
   report.packing = mip::pack_enumerated_routes(f_, *state_.route_bound, state_.incumbent_score + granularity_,
                                                mip::PackingGoal::most_score, enumeration_options(),
@@ -325,11 +326,7 @@ std::optional<Objective> ProofPipeline::take_incumbent(const std::vector<std::ve
 }
 
 std::optional<ScoreBranchingReport> ProofPipeline::score_branching() {
-  const bool have_start = !state_.incumbent.empty();
-  if (!params_.branch_and_price || !have_start || !state_.route_bound || state_.score_cap <= state_.incumbent_score ||
-      !std::isfinite(state_.route_bound->bound) || context_.deadline.expired()) {
-    return std::nullopt;
-  }
+  if (!params_.branch_and_price || !route_bound_leaves_gap()) return std::nullopt;
   ScoreBranchingReport report;
   mip::BranchingOptions branching;
   branching.step = granularity_;
@@ -732,6 +729,14 @@ class OrienteeringPath {
 
 // The details of a solve that got through preprocessing with targets to visit: every key written
 // here is listed in mip_solver.h and docs/mip.md.
+// A route stage that improved on the warm start takes its place in `warm_start`.
+void write_better_start(nlohmann::json& details, const char* source, const std::optional<Objective>& better) {
+  if (!better) return;
+  details["warm_start"]["source"] = source;
+  details["warm_start"]["score"] = better->score;
+  details["warm_start"]["distance"] = better->distance;
+}
+
 void write_details(nlohmann::json& details, const StageReports& reports, const ProofState& state,
                    const mip::CutCounters& counters, const SolverStats& stats, Score final_score, bool repaired) {
   if (reports.warm_start) {
@@ -752,19 +757,11 @@ void write_details(nlohmann::json& details, const StageReports& reports, const P
   }
   if (reports.score_enumeration) {
     details["route_enumeration"] = reports.score_enumeration->packing.to_json();
-    if (const auto& better = reports.score_enumeration->better_start) {
-      details["warm_start"]["source"] = "route-enumeration";
-      details["warm_start"]["score"] = better->score;
-      details["warm_start"]["distance"] = better->distance;
-    }
+    write_better_start(details, "route-enumeration", reports.score_enumeration->better_start);
   }
   if (reports.score_branching) {
     details["branch_and_price"] = reports.score_branching->branching.to_json();
-    if (const auto& better = reports.score_branching->better_start) {
-      details["warm_start"]["source"] = "branch-and-price";
-      details["warm_start"]["score"] = better->score;
-      details["warm_start"]["distance"] = better->distance;
-    }
+    write_better_start(details, "branch-and-price", reports.score_branching->better_start);
   }
   details["route_bound_cap"] = state.score_cap;
   if (reports.distance_column_generation) {

@@ -415,6 +415,10 @@ bool is_elementary(const std::vector<int>& route) {
   return std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end();
 }
 
+bool all_elementary(const std::vector<const std::vector<int>*>& routes) {
+  return std::all_of(routes.begin(), routes.end(), [](const auto* r) { return is_elementary(*r); });
+}
+
 // The score bound's policy: max Σ_r p(r) λ_r, whose duals bound the score from above; the bound
 // falls as pricing goes on.
 struct ScorePolicy {
@@ -679,12 +683,9 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
       break;
     }
     result.lp_value = master.value();
-    if (result.lp_value >= options.stop_at_lp) {
-      const auto used = master.used_routes();
-      if (std::all_of(used.begin(), used.end(), [](const auto* r) { return is_elementary(*r); })) {
-        result.reached_lp = true;
-        break;
-      }
+    if (result.lp_value >= options.stop_at_lp && all_elementary(master.used_routes())) {
+      result.reached_lp = true;
+      break;
     }
     const double sigma = master.score_dual();
     double dual_total = 0.0;
@@ -736,8 +737,7 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
     if (added > 0) continue;
     // No improving route left: the LP is optimal over ng-routes. Make it elementary if it is not.
     const auto used = master.used_routes();
-    const bool elementary = std::all_of(used.begin(), used.end(), [](const auto* r) { return is_elementary(*r); });
-    if (elementary) {
+    if (all_elementary(used)) {
       result.converged = result.elementary = true;
       break;
     }
