@@ -19,6 +19,9 @@ struct MipParams {
   // the model as sum of scores <= bound, and proves the score optimal outright when the start meets it.
   bool route_bound = true;
   double route_bound_share = 0.5;  // most of the time left that column generation may take
+  // Weight of the best-bound duals where column generation prices exactly (Wentges smoothing;
+  // 0: the master's duals). docs/mip.md measures it.
+  double dual_smoothing = 0.5;
   // When the route bound leaves a gap: enumerate the routes a better solution would need and pack
   // them exactly (route_enumeration.h); the same share of the time left.
   bool route_enumeration = true;
@@ -71,6 +74,11 @@ struct MipParams {
             .with_help("most of the time left the route bound may take")
             .above(0.0)
             .at_most(1.0),
+        param::declare("dual_smoothing", &P::dual_smoothing)
+            .with_flag("--dual-smoothing")
+            .with_help("weight of the best-bound duals in column generation's exact pricing (0: none)")
+            .at_least(0.0)
+            .below(1.0),
         param::declare("route_enumeration", &P::route_enumeration)
             .with_flag("--no-route-enumeration")
             .with_help("no route enumeration when the route bound leaves a gap"),

@@ -197,6 +197,11 @@ class ProofPipeline {
     return mip::local_routes(f_, instance_, mip::decode_solution(f_, state_.incumbent.data()));
   }
   Deadline stage_deadline() const { return share_of_time_left(context_.deadline, params_.route_bound_share); }
+  mip::RouteBoundOptions route_bound_options() const {
+    mip::RouteBoundOptions options;
+    options.dual_smoothing = params_.dual_smoothing;
+    return options;
+  }
   mip::EnumerationOptions enumeration_options() const {
     mip::EnumerationOptions options;
     options.label_limit = params_.enumeration_labels;
@@ -256,7 +261,7 @@ std::optional<ScoreColumnGenerationReport> ProofPipeline::score_column_generatio
     const std::optional<WarmStartReport>& warm) {
   if (!params_.route_bound || context_.deadline.expired()) return std::nullopt;
   const bool have_start = !state_.incumbent.empty();
-  mip::RouteBoundOptions options;
+  mip::RouteBoundOptions options = route_bound_options();
   if (have_start) {
     const double next_step = static_cast<double>(state_.incumbent_score + granularity_);
     options.stop_below = next_step - kStopBelowMargin * std::max(1.0, next_step);
@@ -332,7 +337,7 @@ std::optional<ScoreBranchingReport> ProofPipeline::score_branching() {
   branching.step = granularity_;
   branching.relative_margin = kStopBelowMargin;
   report.branching = mip::branch_on_targets(f_, *state_.route_bound, state_.incumbent_score, branching,
-                                            mip::RouteBoundOptions{}, stage_deadline());
+                                            route_bound_options(), stage_deadline());
   const mip::ScoreBranching& tree = report.branching;
   // The tree's routes were priced within the range; encode_solution checks them once more.
   if (!tree.solution.empty() && tree.incumbent > state_.incumbent_score) {
@@ -445,7 +450,7 @@ void ProofPipeline::accept_packing(const mip::RoutePacking& packing, Distance li
 std::optional<DistanceColumnGenerationReport> ProofPipeline::distance_column_generation() {
   if (!distance_wanted() || !params_.route_bound || context_.deadline.expired()) return std::nullopt;
   const Distance incumbent = distance_of(f_, state_.incumbent.data());
-  mip::RouteBoundOptions options;
+  mip::RouteBoundOptions options = route_bound_options();
   options.stop_above = incumbent - kDistanceCutoffIncrement;
   DistanceColumnGenerationReport report;
   report.bound = mip::compute_distance_bound(f_, incumbent_routes(), state_.incumbent_score, options, stage_deadline());
@@ -481,7 +486,7 @@ std::optional<DistanceEnumerationReport> ProofPipeline::distance_enumeration(
   // routes fewer, with the converged LP's duals: column generation that stopped early for the
   // score proof goes on here, from the proven solution's routes.
   if (state_.route_bound->reached_stop) {
-    report.converged = mip::compute_score_bound(f_, incumbent_routes(), mip::RouteBoundOptions{}, stage_deadline());
+    report.converged = mip::compute_score_bound(f_, incumbent_routes(), route_bound_options(), stage_deadline());
     if (std::isfinite(report.converged->bound)) state_.route_bound = report.converged;
   }
   report.packing = mip::pack_enumerated_routes(f_, *state_.route_bound, state_.incumbent_score,

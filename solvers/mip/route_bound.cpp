@@ -26,6 +26,8 @@ constexpr double kImprovingProfit = 1e-7;
 constexpr double kZeroProfit = 1e-9;
 // A master column used by the LP solution.
 constexpr double kUsedColumn = 1e-6;
+// Smoothing weights below this are rounding noise: the point is the master's duals.
+constexpr double kNegligibleWeight = 1e-9;
 // Labels between deadline checks.
 constexpr long long kLabelsPerCheck = 4096;
 
@@ -539,6 +541,14 @@ class Master {
     return true;
   }
 
+  // Σ_{i∈r} profit_i − length_weight·length(r) − μ of a route under the given reduced profits.
+  double reduced_profit(const std::vector<int>& route, const std::vector<double>& profit, double mu) const {
+    double value = -mu;
+    for (const int t : route) value += profit[static_cast<std::size_t>(t)];
+    if (Policy::kLengthWeight != 0.0) value -= Policy::kLengthWeight * route_length(route);
+    return value;
+  }
+
   // False when the LP is not proven optimal (also when the deadline cut it short).
   bool solve(const Deadline& deadline) { return model_.solve_lp(deadline); }
 
@@ -653,6 +663,7 @@ nlohmann::json column_generation_json(const ColumnGeneration& run, double bound,
           {"lp_value", run.lp_value},
           {"rounds", run.rounds},
           {"heuristic_rounds", run.heuristic_rounds},
+          {"smoothed_rounds", run.smoothed_rounds},
           {"columns", run.columns},
           {"neighbourhood_growths", run.neighbourhood_growths},
           {"labels", run.labels},
@@ -660,6 +671,30 @@ nlohmann::json column_generation_json(const ColumnGeneration& run, double bound,
           {"distance", distance},
           {"score_dual", run.score_dual},
           {"time_s", run.time_s}};
+}
+
+// A dual point of the route LP: π per local node (0 at the depots), the reduced profits σ p − π
+// they give, Σ_i rhs_i π_i, μ and σ.
+struct DualPoint {
+  std::vector<double> duals;
+  std::vector<double> profit;
+  double dual_total = 0.0;
+  double mu = 0.0;
+  double sigma = 0.0;
+};
+
+// α·centre + (1 − α)·current: every part is linear in the duals.
+DualPoint mixed(const DualPoint& centre, const DualPoint& current, double alpha) {
+  const auto mix = [alpha](double c, double x) { return alpha * c + (1.0 - alpha) * x; };
+  DualPoint point = current;
+  for (std::size_t v = 0; v < point.duals.size(); ++v) {
+    point.duals[v] = mix(centre.duals[v], current.duals[v]);
+    point.profit[v] = mix(centre.profit[v], current.profit[v]);
+  }
+  point.dual_total = mix(centre.dual_total, current.dual_total);
+  point.mu = mix(centre.mu, current.mu);
+  point.sigma = mix(centre.sigma, current.sigma);
+  return point;
 }
 
 // Column generation on the master as it stands, with the ng-sets as they stand (both change):
@@ -671,11 +706,23 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
                            const NodeRestrictions& restrictions, bool shortcuts, Master<Policy>& master,
                            Neighbourhoods& ng, const Deadline& deadline, typename Policy::Bound& result) {
   const int targets = f.num_targets();
-  std::vector<double> duals(static_cast<std::size_t>(f.end_node() + 1), 0.0);  // π, 0 at the depots
-  std::vector<double> profit = duals;                                           // σ p − π (σ = 1: score)
+  DualPoint current;  // the master's duals
+  current.duals.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+  current.profit = current.duals;
   const auto row_rhs = [&](int t) {
     return restrictions.allowed.empty() || restrictions.allowed[static_cast<std::size_t>(t)] ? 1.0 : 0.0;
   };
+  // Smoothing (Wentges 1997): exact pricing at a point between the duals of the best bound so far
+  // (the centre) and the master's, which swing from round to round while the bound tails off.
+  // Every point priced exactly gives a valid bound; a round that finds no route improving at the
+  // master's duals (a mispricing) moves the next point towards them, and only a round priced at
+  // the master's duals themselves can end the run.
+  std::optional<DualPoint> centre;
+  double centre_bound = Policy::kStartBound;
+  int mispricings = 0;
+  bool unsmoothed_next = false;  // the last smoothed round could not finish: price at π
+  // α < 1, or a mixed point would never move off the centre (MipParams checks users' values).
+  const double smoothing = std::clamp(options.dual_smoothing, 0.0, 0.99);
 
   while (!deadline.expired()) {
     if (!master.solve(deadline)) {
@@ -687,20 +734,20 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
       result.reached_lp = true;
       break;
     }
-    const double sigma = master.score_dual();
-    double dual_total = 0.0;
+    current.sigma = master.score_dual();
+    current.dual_total = 0.0;
     for (int t = 1; t <= targets; ++t) {
-      duals[static_cast<std::size_t>(t)] = master.target_dual(t);
-      profit[static_cast<std::size_t>(t)] =
-          sigma * static_cast<double>(f.score[static_cast<std::size_t>(t)]) - duals[static_cast<std::size_t>(t)];
-      dual_total += row_rhs(t) * duals[static_cast<std::size_t>(t)];
+      const auto at = static_cast<std::size_t>(t);
+      current.duals[at] = master.target_dual(t);
+      current.profit[at] = current.sigma * static_cast<double>(f.score[at]) - current.duals[at];
+      current.dual_total += row_rhs(t) * current.duals[at];
     }
-    const double mu = master.fleet_dual();
+    current.mu = master.fleet_dual();
     // A quick heuristic round first; the exact one only when it finds nothing.
     Pricing pricing;
     if (options.heuristic_labels_per_node > 0) {
-      pricing = price(f, ng, profit, mu, Policy::kLengthWeight, shortcuts, options.heuristic_labels_per_node, options,
-                      restrictions, deadline);
+      pricing = price(f, ng, current.profit, current.mu, Policy::kLengthWeight, shortcuts,
+                      options.heuristic_labels_per_node, options, restrictions, deadline);
       ++result.heuristic_rounds;
       result.labels += pricing.labels;
       int added = 0;
@@ -708,10 +755,20 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
       if (added > 0) continue;
       if (deadline.expired()) break;
     }
-    pricing = price(f, ng, profit, mu, Policy::kLengthWeight, shortcuts, 0, options, restrictions, deadline);
+    double alpha = centre && !unsmoothed_next ? smoothing - mispricings * (1.0 - smoothing) : 0.0;
+    if (alpha < kNegligibleWeight) alpha = 0.0;  // rounding of α − k(1 − α) is not a mix
+    unsmoothed_next = false;
+    const DualPoint priced_at = alpha > 0.0 ? mixed(*centre, current, alpha) : current;
+    pricing = price(f, ng, priced_at.profit, priced_at.mu, Policy::kLengthWeight, shortcuts, 0, options, restrictions,
+                    deadline);
     ++result.rounds;
     result.labels += pricing.labels;
     if (!pricing.complete) {
+      // A mixed point may need more labels than the master's duals do: try those before giving up.
+      if (alpha > 0.0 && !deadline.expired()) {
+        unsmoothed_next = true;
+        continue;
+      }
       result.stopped = true;
       break;
     }
@@ -719,21 +776,37 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
     // route LP: their objective bounds every solution's score (or distance, from below). Pricing
     // prunes what cannot beat kImprovingProfit, so the best it reports is exact only above that:
     // μ is raised by at least that much.
-    const double raised_mu = mu + std::max(kImprovingProfit, pricing.best);
+    const double raised_mu = priced_at.mu + std::max(kImprovingProfit, pricing.best);
     const double fleet_term = static_cast<double>(f.uavs) * raised_mu;
-    const double lagrangian = policy.lagrangian(sigma, dual_total, fleet_term);
+    const double lagrangian = policy.lagrangian(priced_at.sigma, priced_at.dual_total, fleet_term);
     if (Policy::improves(lagrangian, result.bound)) {
       result.bound = lagrangian;
-      result.target_duals = duals;
+      result.target_duals = priced_at.duals;
       result.fleet_dual = raised_mu;
-      result.score_dual = sigma;
+      result.score_dual = priced_at.sigma;
+    }
+    if (!centre || Policy::improves(lagrangian, centre_bound)) {
+      centre = priced_at;
+      centre_bound = lagrangian;
     }
     if (Policy::reached_stop(result.bound, options)) {
       result.reached_stop = true;
       break;
     }
     int added = 0;
-    for (const auto& route : pricing.routes) added += master.add(route) ? 1 : 0;
+    bool improving = false;
+    for (const auto& route : pricing.routes) {
+      // A route the master already has improves nothing, whatever its rounding says.
+      if (!master.add(route)) continue;
+      ++added;
+      improving = improving || master.reduced_profit(route, current.profit, current.mu) > kImprovingProfit;
+    }
+    if (alpha > 0.0) {
+      ++result.smoothed_rounds;
+      mispricings = improving ? 0 : mispricings + 1;
+      continue;
+    }
+    mispricings = 0;
     if (added > 0) continue;
     // No improving route left: the LP is optimal over ng-routes. Make it elementary if it is not.
     const auto used = master.used_routes();

@@ -43,6 +43,9 @@ struct RouteBoundOptions {
   // Score bound only: stop as soon as the master's LP over elementary routes reaches this. No
   // more pricing can then take the bound below it (branch-and-price branches there instead).
   double stop_at_lp = std::numeric_limits<double>::infinity();
+  // Weight α of the best-bound duals in the point exact pricing is run at (Wentges smoothing;
+  // 0: the master's duals only). In [0, 1).
+  double dual_smoothing = 0.5;
 };
 
 // A dual point priced on routes: the reduced profit of route r is
@@ -63,6 +66,7 @@ struct ColumnGeneration {
   double lp_value = 0.0;      // last master LP value
   int rounds = 0;             // exact pricing rounds
   int heuristic_rounds = 0;
+  int smoothed_rounds = 0;    // exact rounds priced at a smoothed dual point (of `rounds`)
   int columns = 0;            // columns in the master
   int neighbourhood_growths = 0;
   long long labels = 0;       // labels created over all rounds

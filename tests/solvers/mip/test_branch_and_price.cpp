@@ -3,6 +3,7 @@
 // bound is never below the optimum, also when it is cut short; and the MIP's stage that runs it
 // agrees with the exact DP.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <numeric>
@@ -55,6 +56,8 @@ TEST(BranchAndPrice, FindsAndProvesTheOptimumFromAnyStart) {
     // ng-sets of one target leave the root weaker (and exercise the growth inside the tree).
     RouteBoundOptions options;
     options.initial_neighbourhood = trial % 2 == 0 ? 1 : 8;
+    // Every node prices with smoothed duals by default: also without, and with heavy smoothing.
+    options.dual_smoothing = std::array{0.5, 0.0, 0.9}[static_cast<std::size_t>(trial % 3)];
     const ScoreBound root = mip::compute_score_bound(formulation, {}, options, Deadline());
     ASSERT_TRUE(std::isfinite(root.bound)) << "trial " << trial;
     const BranchingOptions branching = branching_for(instance);

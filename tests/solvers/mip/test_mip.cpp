@@ -378,6 +378,11 @@ TEST(Mip, RejectsBadParameters) {
     bad_share.route_bound_share = share;
     EXPECT_THROW(make_mip_solver(bad_share, mip_warm_start(bad_share)), std::invalid_argument) << share;
   }
+  for (const double weight : {-0.1, 1.0, 1.5}) {
+    MipParams bad_smoothing;
+    bad_smoothing.dual_smoothing = weight;
+    EXPECT_THROW(make_mip_solver(bad_smoothing, mip_warm_start(bad_smoothing)), std::invalid_argument) << weight;
+  }
 }
 
 TEST(Mip, EveryWarmStartGivesTheSameOptimum) {

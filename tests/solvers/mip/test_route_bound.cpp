@@ -290,6 +290,50 @@ TEST(RouteBound, BidirectionalPricingConvergesToTheSameBound) {
   EXPECT_GE(compared, 30);
 }
 
+TEST(RouteBound, SmoothedDualsConvergeToTheSameBoundAndBoundWhereverTheyStop) {
+  // Pricing at a mix of the best-bound and the master's duals (Wentges smoothing) changes the path,
+  // not the end: the same elementary LP value as pricing at the master's duals. Stopped as soon as
+  // its bound proves the optimum, the bound of a smoothed point must still be a bound.
+  Rng rng(2024);
+  int compared = 0;
+  int smoothed = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int size = 6 + static_cast<int>(rng.below(9));
+    const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
+    const double best = static_cast<double>(optimum(instance));
+    RouteBoundOptions plain;
+    plain.dual_smoothing = 0.0;
+    plain.heuristic_labels_per_node = trial % 4 < 2 ? 0 : 8;
+    const ScoreBound reference = bound_of(instance, plain);
+    ASSERT_TRUE(reference.converged) << "trial " << trial;
+    EXPECT_EQ(reference.smoothed_rounds, 0) << "trial " << trial;
+    for (const double alpha : {0.5, 0.9}) {
+      RouteBoundOptions options = plain;
+      options.dual_smoothing = alpha;
+      const ScoreBound run = bound_of(instance, options);
+      ASSERT_TRUE(run.converged) << "trial " << trial << " alpha " << alpha;
+      EXPECT_GE(run.bound + 1e-6, best) << "trial " << trial << " alpha " << alpha;
+      EXPECT_GE(run.bound + 1e-6, run.lp_value) << "trial " << trial << " alpha " << alpha;
+      smoothed += run.smoothed_rounds > 0 ? 1 : 0;
+      if (run.elementary && reference.elementary) {
+        EXPECT_NEAR(run.lp_value, reference.lp_value, 1e-6) << "trial " << trial << " alpha " << alpha;
+        ++compared;
+      }
+      // Every bound is at least the LP over elementary routes: stopped just above it, at whatever
+      // point it was priced, the bound must still be.
+      const double floor = reference.elementary ? reference.lp_value : best;
+      for (const double stop : {best + 0.5, floor + 0.25}) {
+        options.stop_below = stop;
+        const ScoreBound stopped = bound_of(instance, options);
+        ASSERT_TRUE(std::isfinite(stopped.bound)) << "trial " << trial << " alpha " << alpha;
+        EXPECT_GE(stopped.bound + 1e-6, floor) << "trial " << trial << " alpha " << alpha << " stop " << stop;
+      }
+    }
+  }
+  EXPECT_GE(compared, 50);
+  EXPECT_GE(smoothed, 30) << "smoothing was hardly exercised";
+}
+
 TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt) {
   // Phase 2's route LP: from the oracle's optimal solution, a lower bound on the distance of every
   // solution with the optimal score; from its duals the enumeration at the oracle's distance finds
@@ -314,9 +358,11 @@ TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt
       EXPECT_LE(lower.bound, best.distance + 1e-6) << "trial " << trial;
       EXPECT_LE(lower.bound, lower.lp_value + 1e-6) << "trial " << trial;
       if (heuristic == 0) {
-        // Forward-only labelling prices the same LP: the same elementary value.
+        // Forward-only labelling at the master's duals (no smoothing) prices the same LP: the
+        // same elementary value.
         RouteBoundOptions forward_only = options;
         forward_only.bidirectional = false;
+        forward_only.dual_smoothing = 0.0;
         const DistanceBound one_way = mip::compute_distance_bound(f, routes, best.score, forward_only, Deadline());
         if (lower.elementary && one_way.elementary) {
           EXPECT_NEAR(lower.lp_value, one_way.lp_value, 1e-6) << "trial " << trial;

@@ -133,8 +133,8 @@ TEST(Parameters, FromJsonRefusesMissingUnknownAndMistypedKeys) {
 
 // The JSON blocks written into result files before the parameters were declared once (uavcover
 // solve --json at the defaults, before this change): same keys, same values, same types (plus the
-// parameters added since: mip orienteering_model, fleet_edge_bound and enumeration_labels, mmas-ls
-// elite_size and elite_distance).
+// parameters added since: mip orienteering_model, fleet_edge_bound, enumeration_labels,
+// branch_and_price and dual_smoothing, mmas-ls elite_size and elite_distance).
 TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
   const SolverOptions defaults;
   EXPECT_EQ(defaults.nn.to_json().dump(), R"({"rule":"nearest-reachable"})");
@@ -150,7 +150,7 @@ TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
             R"("restart_after":0,"rho":0.2,"ruin_fraction":0.3,"score_exponent":1.0,"stall_iterations":0})");
   EXPECT_EQ(defaults.mip.to_json().dump(),
             R"({"branch_and_price":true,"cbc_cuts":false,"connectivity_cuts":true,"distance_phase":true,)"
-            R"("enumeration_labels":3000000,)"
+            R"("dual_smoothing":0.5,"enumeration_labels":3000000,)"
             R"("fleet_edge_bound":false,"incompatibility_cuts":true,)"
             R"("log":false,"orienteering_model":true,"route_bound":true,"route_bound_share":0.5,)"
             R"("route_enumeration":true,"warm_start":true,"warm_start_iterations":100,"warm_start_solver":"mmas-ls"})");
