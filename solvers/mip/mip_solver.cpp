@@ -307,7 +307,15 @@ std::optional<ScoreEnumerationReport> ProofPipeline::score_enumeration() {
                                                mip::PackingGoal::most_score, enumeration_options(),
                                                stage_deadline());
   const mip::RoutePacking& packing = report.packing;
-  if (!packing.complete) return report;
+  if (!packing.complete) {
+    // Every solution above the start is a packing of the listed routes: the bound of the packing's
+    // search caps them all.
+    if (std::isfinite(packing.score_bound)) {
+      const Score rounded = round_score_bound(packing.score_bound, granularity_);
+      state_.score_cap = std::min(state_.score_cap, std::max(state_.incumbent_score, rounded));
+    }
+    return report;
+  }
   if (!packing.found) {
     state_.score_cap = state_.incumbent_score;  // proven: nothing reaches the next score step
     return report;

@@ -235,6 +235,7 @@ nlohmann::json RoutePacking::to_json() const {
           {"total_distance", total_distance}, {"threshold", threshold},
           {"labels", labels},               {"routes_enumerated", routes_enumerated},
           {"nodes", nodes},                 {"stopped_by", stopped_by},
+          {"score_bound", std::isfinite(score_bound) ? nlohmann::json(score_bound) : nlohmann::json(nullptr)},
           {"time_s", time_s}};
 }
 
@@ -324,12 +325,22 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RoutePrices& 
   if (by_distance && std::isfinite(options.known_distance)) {
     pack_options.cbc.cutoff = options.known_distance + 1e-6 * std::max(1.0, options.known_distance);
   }
+  // Only packings reaching the target are wanted (scores are integers): CBC prunes every node
+  // whose LP cannot reach it, instead of first proving the best packing below it.
+  if (!by_distance) pack_options.cbc.cutoff = -(static_cast<double>(target) - 0.5);
+  // A root solved first (under the deadline) makes CBC's bound usable when the search stops.
+  pack_options.root_first = !by_distance;
+  if (!by_distance) pack_options.cbc.wind_down_s = std::min(1.0, 0.02 * deadline.remaining_s());
+  pack_options.cbc.max_nodes = options.packing_nodes >= 0 ? static_cast<int>(std::min<long long>(
+                                                                 options.packing_nodes, std::numeric_limits<int>::max()))
+                                                           : -1;
   const RouteModel::Packing packing = model.pack(pack_options, deadline);
   result.nodes = packing.nodes;
   switch (packing.status) {
     case RouteModel::PackStatus::cut_short:
     case RouteModel::PackStatus::unproven:
-      return finish("time");
+      if (!by_distance && std::isfinite(packing.cost_bound)) result.score_bound = -packing.cost_bound;
+      return finish(options.packing_nodes >= 0 && packing.nodes >= options.packing_nodes ? "nodes" : "time");
     case RouteModel::PackStatus::infeasible:
       result.complete = true;  // no packing reaches the target
       return finish("");

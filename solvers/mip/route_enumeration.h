@@ -29,6 +29,7 @@ struct EnumerationOptions {
   long long route_limit = 200'000;    // target sets closed into routes; beyond it, gives up
   // least_distance: a packing at most this long is known (the incumbent); CBC prunes against it.
   Distance known_distance = std::numeric_limits<Distance>::infinity();
+  long long packing_nodes = -1;  // CBC nodes the packing may take (-1: no limit)
 };
 
 // The most reachable targets route enumeration handles: a target set is a bit mask of at most
@@ -57,8 +58,8 @@ RouteEnumeration enumerate_routes(const TopFormulation& formulation, const Route
 
 struct RoutePacking {
   // Every route at or above the threshold was enumerated and the packing solved to optimality:
-  // `best_score` is then the best score among solutions scoring at least `target`, or below it
-  // when there is none.
+  // `best_score` is then the best score among solutions scoring at least `target` (most_score: 0
+  // when there is none; least_distance: below it when there is none).
   bool complete = false;
   Score target = 0;
   Score best_score = 0;
@@ -69,7 +70,10 @@ struct RoutePacking {
   long long labels = 0;
   long long routes_enumerated = 0;
   long long nodes = 0;  // CBC nodes of the packing
-  const char* stopped_by = "";  // why it is not complete: "", "targets", "labels", "routes", "time"
+  // most_score, the packing stopped between nodes: no packing of the enumerated routes, so no
+  // solution scoring at least `target`, scores more than this (+infinity: unknown).
+  double score_bound = std::numeric_limits<double>::infinity();
+  const char* stopped_by = "";  // why it is not complete: "", "targets", "labels", "routes", "time", "nodes"
   double time_s = 0.0;
 
   nlohmann::json to_json() const;

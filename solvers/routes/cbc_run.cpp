@@ -1,11 +1,22 @@
 #include "solvers/routes/cbc_run.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace uavcover {
 
+namespace {
+
+Deadline earlier(const Deadline& deadline, double by_s) {
+  if (!(by_s > 0.0) || !deadline.has_limit()) return deadline;
+  // Never 0: a Deadline of 0 seconds has no limit.
+  return Deadline(std::max(1e-9, deadline.remaining_s() - by_s), deadline.stop_flag());
+}
+
+}  // namespace
+
 CbcRun::CbcRun(const OsiClpSolverInterface& lp, const Deadline& deadline, const CbcSettings& settings)
-    : deadline_(deadline), model_(lp) {
+    : deadline_(deadline), search_deadline_(earlier(deadline, settings.wind_down_s)), model_(lp) {
   const int log_level = settings.log ? 1 : 0;
   model_.setLogLevel(log_level);
   model_.messageHandler()->setLogLevel(log_level);
@@ -17,9 +28,9 @@ CbcRun::CbcRun(const OsiClpSolverInterface& lp, const Deadline& deadline, const 
   if (settings.max_nodes >= 0) model_.setMaximumNodes(settings.max_nodes);
   if (settings.number_strong >= 0) model_.setNumberStrong(settings.number_strong);
   if (settings.number_before_trust >= 0) model_.setNumberBeforeTrust(settings.number_before_trust);
-  limit_cbc_time(model_, deadline_);
+  limit_cbc_time(model_, search_deadline_);
   // The handler is cloned by CBC: the local one may go.
-  CbcDeadlineHandler handler(&deadline_, settings.report);
+  CbcDeadlineHandler handler(&search_deadline_, settings.report);
   model_.passInEventHandler(&handler);
 }
 

@@ -31,6 +31,9 @@ struct CbcSettings {
   int max_nodes = -1;            // -1: no node limit
   int number_strong = -1;        // candidates for strong branching; -1: CBC's default
   int number_before_trust = -1;  // strong-branching trials before pseudo-costs are trusted; -1: default
+  // The search itself (CBC's time limit and event handler) stops this much before the deadline,
+  // so that it usually ends between LPs with its bound intact; LPs stay watched to the deadline.
+  double wind_down_s = 0.0;
   CbcDeadlineHandler::Report report;  // called on new incumbents and every second (may be empty)
 };
 
@@ -61,6 +64,7 @@ class CbcRun {
 
  private:
   const Deadline& deadline_;
+  Deadline search_deadline_;  // deadline_, less the wind-down
   CbcModel model_;
   bool tree_lp_cut_ = false;
 };

@@ -15,6 +15,8 @@ namespace uavcover {
 namespace {
 // A column's value when the exact model chose it (binaries: anything near 1).
 constexpr double kChosen = 0.5;
+// COIN's "no value" is 1e50 or more.
+constexpr double kNoBound = 1e49;
 }  // namespace
 
 RouteModel::RouteModel(Shape shape) : shape_(std::move(shape)) {
@@ -211,8 +213,9 @@ RouteModel::Packing RouteModel::pack(const PackOptions& options, const Deadline&
     run.set_start(start, start_cost);
   }
   Packing packing;
+  bool root_solved = false;
   if (options.root_first) {
-    run.solve_root();
+    root_solved = run.solve_root();
     if (deadline.expired()) return packing;
   }
   run.branch_and_bound();
@@ -226,6 +229,14 @@ RouteModel::Packing RouteModel::pack(const PackOptions& options, const Deadline&
     packing.status = PackStatus::optimal;
   } else {
     packing.status = PackStatus::unproven;
+  }
+  // Stopped early with every LP solved to the end, the root among them: CBC's bound holds (COIN's
+  // "no bound" sentinels are not one).
+  const double best_possible = model.getBestPossibleObjValue();
+  const bool searched = packing.status == PackStatus::unproven || packing.status == PackStatus::cut_short;
+  root_solved = root_solved || packing.nodes > 0;
+  if (searched && root_solved && !run.tree_lp_cut() && std::abs(best_possible) < kNoBound) {
+    packing.cost_bound = best_possible;
   }
   if (const double* values = run.best_solution()) {
     packing.has_solution = true;

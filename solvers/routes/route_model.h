@@ -15,6 +15,7 @@
 // The model is read two ways: as an LP (λ >= 0), solved again after every added column, with the
 // duals that column generation prices routes with; and exactly (λ binary) on CBC, with a start
 // solution and the goal its cost weights give (most score, least distance, or score then length).
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -114,6 +115,9 @@ class RouteModel {
   struct Packing {
     PackStatus status = PackStatus::cut_short;
     bool has_solution = false;
+    // Stopped early (unproven, or cut_short by the deadline between LPs): CBC's bound on the
+    // minimised cost over what the search left open; else -infinity.
+    double cost_bound = -std::numeric_limits<double>::infinity();
     std::vector<int> chosen;  // route columns of the incumbent, ascending
     long long nodes = 0;
   };

@@ -139,6 +139,7 @@ TEST(RouteBound, StartRoutesJoinTheMaster) {
 TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
   Rng rng(2024);
   int gaps = 0;
+  int stopped_at_root = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const Instance instance = make_instance(random_spec(rng, 6 + static_cast<int>(rng.below(6))));
     const Objective exact = optimal_objective(instance);
@@ -157,6 +158,19 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
     EXPECT_TRUE(at_optimum.found) << "trial " << trial;
     EXPECT_EQ(at_optimum.best_score, best) << "trial " << trial;
     EXPECT_EQ(validated_score(instance, formulation, at_optimum.routes), best) << "trial " << trial;
+    // Stopped at CBC's root: either it already has the optimum, or its bound is one (an optimal
+    // solution is a packing reaching the target).
+    mip::EnumerationOptions root_only;
+    root_only.packing_nodes = 0;
+    const mip::RoutePacking at_root =
+        mip::pack_enumerated_routes(formulation, bound, best, mip::PackingGoal::most_score, root_only, Deadline());
+    if (at_root.complete) {
+      EXPECT_EQ(at_root.best_score, best) << "trial " << trial;
+    } else {
+      ++stopped_at_root;
+      EXPECT_STREQ(at_root.stopped_by, "nodes") << "trial " << trial;
+      EXPECT_GE(at_root.score_bound + 1e-6, static_cast<double>(best)) << "trial " << trial;
+    }
     // Asked for one less: every solution scoring at least that has all its routes listed, so the
     // packing found is still an optimum (the proof pipeline takes it as proven).
     if (best >= 1) {
@@ -180,6 +194,7 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
   }
   // Most of them need the enumeration (the loosened bound alone does not exclude best + 1).
   EXPECT_GE(gaps, 20);
+  EXPECT_GE(stopped_at_root, 1) << "no packing needed branching";
 }
 
 // A set of local targets as enumerate_routes spells it: bit (t − 1) mod 64 of word (t − 1) / 64.
