@@ -331,9 +331,10 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RoutePrices& 
   // A root solved first (under the deadline) makes CBC's bound usable when the search stops.
   pack_options.root_first = !by_distance;
   if (!by_distance) pack_options.cbc.wind_down_s = std::min(1.0, 0.02 * deadline.remaining_s());
-  pack_options.cbc.max_nodes = options.packing_nodes >= 0 ? static_cast<int>(std::min<long long>(
-                                                                 options.packing_nodes, std::numeric_limits<int>::max()))
-                                                           : -1;
+  if (options.packing_nodes >= 0) {
+    const long long most = std::numeric_limits<int>::max();
+    pack_options.cbc.max_nodes = static_cast<int>(std::min(options.packing_nodes, most));
+  }
   const RouteModel::Packing packing = model.pack(pack_options, deadline);
   result.nodes = packing.nodes;
   switch (packing.status) {
