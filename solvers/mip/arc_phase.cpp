@@ -182,7 +182,7 @@ PhaseOutcome run_cbc_phase(const OsiClpSolverInterface& lp, const CbcPhase& phas
   }  // else: no bound (-infinity)
   outcome.nodes = model.getNodeCount();
   const double after_cuts = model.rootObjectiveAfterCuts();
-  if (std::abs(after_cuts) < 1e50) outcome.root_after_cuts = after_cuts;
+  if (is_coin_value(after_cuts)) outcome.root_after_cuts = after_cuts;
   outcome.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return outcome;
 }

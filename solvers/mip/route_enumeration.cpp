@@ -319,18 +319,22 @@ RoutePacking pack_enumerated_routes(const TopFormulation& f, const RoutePrices& 
     model.add_route(std::move(rows), score, column.length);
   }
   RouteModel::PackOptions pack_options;
-  if (by_distance) pack_options.cbc.cutoff_increment = kDistanceCutoffIncrement;
-  // Nothing longer than the known packing is wanted: a cutoff just above it prunes the tree
-  // without ever cutting off that packing itself (its routes are above the threshold).
-  if (by_distance && std::isfinite(options.known_distance)) {
-    pack_options.cbc.cutoff = options.known_distance + 1e-6 * std::max(1.0, options.known_distance);
+  if (by_distance) {
+    pack_options.cbc.cutoff_increment = kDistanceCutoffIncrement;
+    // Nothing longer than the known packing is wanted: a cutoff just above it prunes the tree
+    // without ever cutting off that packing itself (its routes are above the threshold).
+    if (std::isfinite(options.known_distance)) {
+      pack_options.cbc.cutoff = options.known_distance + 1e-6 * std::max(1.0, options.known_distance);
+    }
+  } else {
+    // Only packings reaching the target are wanted (scores are integers): CBC prunes every node
+    // whose LP cannot reach it, instead of first proving the best packing below it.
+    pack_options.cbc.cutoff = -(static_cast<double>(target) - 0.5);
+    // A root solved first (under the deadline) makes CBC's bound usable when the search stops,
+    // and a search that ends a little early usually ends between LPs.
+    pack_options.root_first = true;
+    pack_options.cbc.wind_down_s = std::min(1.0, 0.02 * deadline.remaining_s());
   }
-  // Only packings reaching the target are wanted (scores are integers): CBC prunes every node
-  // whose LP cannot reach it, instead of first proving the best packing below it.
-  if (!by_distance) pack_options.cbc.cutoff = -(static_cast<double>(target) - 0.5);
-  // A root solved first (under the deadline) makes CBC's bound usable when the search stops.
-  pack_options.root_first = !by_distance;
-  if (!by_distance) pack_options.cbc.wind_down_s = std::min(1.0, 0.02 * deadline.remaining_s());
   if (options.packing_nodes >= 0) {
     const long long most = std::numeric_limits<int>::max();
     pack_options.cbc.max_nodes = static_cast<int>(std::min(options.packing_nodes, most));

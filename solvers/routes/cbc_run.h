@@ -4,6 +4,7 @@
 // limit and an event handler both tied to the Deadline, and the few settings the models change.
 // The quiet set-up was copied into the MIP's phases, the route packing and the mmas-ls route pool;
 // it lives here once (docs/architecture.md, "solvers/routes/").
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -20,6 +21,9 @@ namespace uavcover {
 // Models that minimise a distance accept a new incumbent only when it is shorter by this much
 // (CBC's default, 1e-5, is coarser than the 1e-6 to which distances are promised).
 inline constexpr double kDistanceCutoffIncrement = 1e-7;
+
+// COIN reports "no value" (no bound, no root objective) as 1e50 or more.
+inline bool is_coin_value(double value) { return std::abs(value) < 1e49; }
 
 struct CbcSettings {
   bool log = false;  // CBC's and Clp's own log on stderr

@@ -15,8 +15,6 @@ namespace uavcover {
 namespace {
 // A column's value when the exact model chose it (binaries: anything near 1).
 constexpr double kChosen = 0.5;
-// COIN's "no value" is 1e50 or more.
-constexpr double kNoBound = 1e49;
 }  // namespace
 
 RouteModel::RouteModel(Shape shape) : shape_(std::move(shape)) {
@@ -230,12 +228,11 @@ RouteModel::Packing RouteModel::pack(const PackOptions& options, const Deadline&
   } else {
     packing.status = PackStatus::unproven;
   }
-  // Stopped early with every LP solved to the end, the root among them: CBC's bound holds (COIN's
-  // "no bound" sentinels are not one).
+  // Stopped early with every LP solved to the end, the root among them: CBC's bound holds.
   const double best_possible = model.getBestPossibleObjValue();
   const bool searched = packing.status == PackStatus::unproven || packing.status == PackStatus::cut_short;
   root_solved = root_solved || packing.nodes > 0;
-  if (searched && root_solved && !run.tree_lp_cut() && std::abs(best_possible) < kNoBound) {
+  if (searched && root_solved && !run.tree_lp_cut() && is_coin_value(best_possible)) {
     packing.cost_bound = best_possible;
   }
   if (const double* values = run.best_solution()) {
