@@ -22,6 +22,9 @@ struct MipParams {
   // Weight of the best-bound duals where column generation prices exactly (Wentges smoothing;
   // 0: the master's duals). docs/mip.md measures it.
   double dual_smoothing = 0.5;
+  // Subset-row cuts over target triples the root's route LP may add once it is optimal (0: none;
+  // at most 128). docs/mip.md measures them.
+  int subset_row_cuts = 128;
   // When the route bound leaves a gap: enumerate the routes a better solution would need and pack
   // them exactly (route_enumeration.h); the same share of the time left.
   bool route_enumeration = true;
@@ -79,6 +82,12 @@ struct MipParams {
             .with_help("weight of the best-bound duals in column generation's exact pricing (0: none)")
             .at_least(0.0)
             .below(1.0),
+        param::declare("subset_row_cuts", &P::subset_row_cuts)
+            .with_flag("--subset-row-cuts")
+            .with_help("subset-row cuts the root's route LP may add once column generation converges")
+            .at_least(0)
+            .at_most(128)
+            .zero_meaning("none"),
         param::declare("route_enumeration", &P::route_enumeration)
             .with_flag("--no-route-enumeration")
             .with_help("no route enumeration when the route bound leaves a gap"),

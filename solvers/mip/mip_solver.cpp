@@ -200,6 +200,7 @@ class ProofPipeline {
   mip::RouteBoundOptions route_bound_options() const {
     mip::RouteBoundOptions options;
     options.dual_smoothing = params_.dual_smoothing;
+    options.subset_row_cuts = params_.subset_row_cuts;
     return options;
   }
   mip::EnumerationOptions enumeration_options() const {
@@ -239,7 +240,9 @@ std::optional<WarmStartReport> ProofPipeline::warm_start() {
   report.source = "nn";
   if (heuristic_.solve && !context_.deadline.expired()) {
     SolveContext sub;
-    sub.seed = Rng::derive(context_.seed, 0x6d6970 /* "mip" */).next();
+    // The run's own seed: the MIP starts from what `solve --solver <heuristic> --seed S` returns
+    // (the heuristic is the only randomness in the MIP, so no stream needs keeping apart).
+    sub.seed = context_.seed;
     sub.deadline = share_of_time_left(context_.deadline, kWarmStartShare);
     sub.threads = context_.threads;
     Solution found = heuristic_.solve(instance_, sub);
@@ -494,7 +497,11 @@ std::optional<DistanceEnumerationReport> ProofPipeline::distance_enumeration(
   // routes fewer, with the converged LP's duals: column generation that stopped early for the
   // score proof goes on here, from the proven solution's routes.
   if (state_.route_bound->reached_stop) {
-    report.converged = mip::compute_score_bound(f_, incumbent_routes(), route_bound_options(), stage_deadline());
+    // Without subset-row cuts: the enumeration prices at a point without them, which is never
+    // tighter than the converged LP's own duals.
+    mip::RouteBoundOptions options = route_bound_options();
+    options.subset_row_cuts = 0;
+    report.converged = mip::compute_score_bound(f_, incumbent_routes(), options, stage_deadline());
     if (std::isfinite(report.converged->bound)) state_.route_bound = report.converged;
   }
   report.packing = mip::pack_enumerated_routes(f_, *state_.route_bound, state_.incumbent_score,

@@ -32,6 +32,8 @@ constexpr double kNegligibleWeight = 1e-9;
 constexpr long long kLabelsPerCheck = 4096;
 
 using Memory = std::uint32_t;
+// A subset-row cut counts as violated, and is added, only beyond this (noise and tail-off).
+constexpr double kMinCutViolation = 0.02;
 
 // The ng-neighbourhood N(v) of every target: v itself first, then near targets. A label at v
 // remembers, as bits over N(v), which of those targets it visited since it last left them alone.
@@ -109,12 +111,71 @@ class Neighbourhoods {
   std::vector<std::int8_t> position_;
 };
 
+// Per subset-row cut, one bit: its triple was visited an odd number of times.
+class CutMemory {
+ public:
+  bool odd(int cut) const { return ((words_[word(cut)] >> bit(cut)) & 1U) != 0; }
+  void flip(int cut) { words_[word(cut)] ^= std::uint64_t{1} << bit(cut); }
+  // The cuts odd in both.
+  CutMemory both(const CutMemory& other) const {
+    CutMemory result;
+    for (std::size_t w = 0; w < kWords; ++w) result.words_[w] = words_[w] & other.words_[w];
+    return result;
+  }
+  // The cuts odd here and even in `other`.
+  CutMemory only_here(const CutMemory& other) const {
+    CutMemory result;
+    for (std::size_t w = 0; w < kWords; ++w) result.words_[w] = words_[w] & ~other.words_[w];
+    return result;
+  }
+  template <class Visit>
+  void for_each_odd(Visit visit) const {
+    for (std::size_t w = 0; w < kWords; ++w) {
+      for (std::uint64_t bits = words_[w]; bits != 0; bits &= bits - 1) {
+        visit(static_cast<int>(64 * w) + std::countr_zero(bits));
+      }
+    }
+  }
+
+ private:
+  static constexpr std::size_t kWords = (RouteBoundOptions::kMaxSubsetRowCuts + 63) / 64;
+  static std::size_t word(int cut) { return static_cast<std::size_t>(cut) / 64; }
+  static int bit(int cut) { return cut % 64; }
+  std::array<std::uint64_t, kWords> words_{};
+};
+
 struct Label {
   int node = 0;
   int parent = -1;
   Distance length = 0.0;
-  double profit = 0.0;  // reduced profit collected so far
+  double profit = 0.0;  // reduced profit collected so far, net of the cut duals charged
   Memory memory = 0;
+  CutMemory cuts;
+};
+
+// The subset-row cuts pricing charges (those with a positive dual): per local node the cuts whose
+// triple holds it, and each cut's dual σ. Every second visit to a cut's triple pays its σ.
+struct CutPrices {
+  std::vector<std::vector<int>> of_node;  // empty: no cut is charged
+  std::vector<double> sigma;
+
+  // Visiting `node`: flips the parities in `memory`, returns the duals charged.
+  double visit(int node, CutMemory& memory) const {
+    if (of_node.empty()) return 0.0;
+    double charge = 0.0;
+    for (const int k : of_node[static_cast<std::size_t>(node)]) {
+      if (memory.odd(k)) charge += sigma[static_cast<std::size_t>(k)];
+      memory.flip(k);
+    }
+    return charge;
+  }
+  // The duals of the cuts in `odd`: what completing those parities may cost at most once each.
+  double charge(const CutMemory& odd) const {
+    if (of_node.empty()) return 0.0;
+    double total = 0.0;
+    odd.for_each_odd([&](int k) { total += sigma[static_cast<std::size_t>(k)]; });
+    return total;
+  }
 };
 
 struct Pricing {
@@ -200,8 +261,9 @@ struct Labelling {
 // offered to `found`.
 // With `labels_per_node` > 0 it is a heuristic: a node keeps at most that many labels (those that
 // collected most), which finds improving routes fast while the duals are still far off.
-Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit, double mu,
-                      double length_weight, const std::vector<char>& candidate, const std::vector<char>& arc_allowed,
+Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit,
+                      const CutPrices& cuts, double mu, double length_weight, const std::vector<char>& candidate,
+                      const std::vector<char>& arc_allowed,
                       PathSide side, Distance max_length, int labels_per_node, long long label_limit,
                       const Deadline& deadline, ImprovingRoutes& found) {
   const PathDirection direction(f, side);
@@ -225,12 +287,13 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
     Distance length;
     double profit;
     Memory memory;
+    CutMemory cuts;
     int index;
   };
   std::vector<std::vector<Live>> live(static_cast<std::size_t>(end + 1));
   using Entry = std::pair<Distance, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
-  labels.push_back(Label{direction.depot, -1, 0.0, 0.0, 0});
+  labels.push_back(Label{direction.depot, -1, 0.0, 0.0, 0, CutMemory{}});
   result.dead.push_back(0);
   queue.emplace(0.0, 0);
 
@@ -263,16 +326,19 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       if (ng.forbids(label.node, label.memory, next)) continue;
       const Distance length = label.length + arc.length;
       if (length > max_length || length + to_other_depot[static_cast<std::size_t>(next)] > f.range_limit) continue;
-      const double collected = label.profit + profit[static_cast<std::size_t>(next)];
+      CutMemory cut_memory = label.cuts;
+      const double collected = label.profit + profit[static_cast<std::size_t>(next)] - cuts.visit(next, cut_memory);
       if (collected + prospect(next, length) - length_weight * (length + to_other_depot[static_cast<std::size_t>(next)]) - mu <=
           std::max(found.best(), kImprovingProfit)) {
         continue;
       }
       const Memory memory = ng.extend(label.node, label.memory, next);
       auto& here = live[static_cast<std::size_t>(next)];
+      // A cut parity one label has odd and the other even may cost the first its σ once more.
       bool dominated = false;
       for (const Live& o : here) {
-        if (o.length <= length && o.profit >= collected && (o.memory & ~memory) == 0) {
+        if (o.length <= length && o.profit >= collected && (o.memory & ~memory) == 0 &&
+            o.profit - cuts.charge(o.cuts.only_here(cut_memory)) >= collected) {
           dominated = true;
           break;
         }
@@ -280,7 +346,8 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       if (dominated) continue;
       for (std::size_t k = 0; k < here.size();) {
         const Live& o = here[k];
-        if (length <= o.length && collected >= o.profit && (memory & ~o.memory) == 0) {
+        if (length <= o.length && collected >= o.profit && (memory & ~o.memory) == 0 &&
+            collected - cuts.charge(cut_memory.only_here(o.cuts)) >= o.profit) {
           result.dead[static_cast<std::size_t>(o.index)] = 1;
           here[k] = here.back();
           here.pop_back();
@@ -299,9 +366,9 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
         here.pop_back();
       }
       const int added = static_cast<int>(labels.size());
-      labels.push_back(Label{next, index, length, collected, memory});
+      labels.push_back(Label{next, index, length, collected, memory, cut_memory});
       result.dead.push_back(0);
-      here.push_back(Live{length, collected, memory, added});
+      here.push_back(Live{length, collected, memory, cut_memory, added});
       queue.emplace(length, added);
       if (added % kLabelsPerCheck == 0 && deadline.expired()) {
         result.stopped = true;
@@ -315,8 +382,10 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
 // Joins every forward label to the backward labels across the middle of the range: a route
 // splits uniquely into its longest start path within half the range, the arc leaving it and the
 // rest (at most half the range long). The join is an ng-route when no target is remembered by
-// both halves (Baldacci, Mingozzi, Roberti 2011).
-void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, double length_weight, Distance half,
+// both halves (Baldacci, Mingozzi, Roberti 2011). A cut both halves visit an odd number of times is
+// charged once more.
+void join_halves(const TopFormulation& f, const Neighbourhoods& ng, const CutPrices& cuts, double mu,
+                 double length_weight, Distance half,
                  const std::vector<char>& arc_allowed, const Labelling& starts, const Labelling& ends,
                  const Deadline& deadline, ImprovingRoutes& found, bool& stopped) {
   const int end = f.end_node();
@@ -353,7 +422,7 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, double mu, d
         }
         if (length + tail.length > f.range_limit) continue;
         if ((ng.translate(arc.head, tail.memory, head.node) & head.memory) != 0) continue;
-        found.offer(value, static_cast<int>(s_index), e_index);
+        found.offer(value - cuts.charge(head.cuts.both(tail.cuts)), static_cast<int>(s_index), e_index);
       }
     }
   }
@@ -372,7 +441,8 @@ struct NodeRestrictions {
 // only, keeping that many labels per node, and are never complete. Only routes `restrictions`
 // allow are priced.
 Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vector<double>& profit,
-              double mu, double length_weight, bool shortcuts, int labels_per_node, const RouteBoundOptions& options,
+              const CutPrices& cuts, double mu, double length_weight, bool shortcuts, int labels_per_node,
+              const RouteBoundOptions& options,
               const NodeRestrictions& restrictions, const Deadline& deadline) {
   const std::vector<char>& allowed = restrictions.allowed;
   const std::vector<char>& arc_allowed = restrictions.arc_allowed;
@@ -389,18 +459,19 @@ Pricing price(const TopFormulation& f, const Neighbourhoods& ng, const std::vect
   ImprovingRoutes found(options.columns_per_round);
   const bool bidirectional = labels_per_node == 0 && options.bidirectional;
   const Distance half = bidirectional ? 0.5 * f.range_limit : kInfinity;
-  const Labelling starts = grow_labels(f, ng, profit, mu, length_weight, candidate, arc_allowed, PathSide::from_start,
-                                       half, labels_per_node, options.label_limit, deadline, found);
+  const Labelling starts = grow_labels(f, ng, profit, cuts, mu, length_weight, candidate, arc_allowed,
+                                       PathSide::from_start, half, labels_per_node, options.label_limit, deadline,
+                                       found);
   result.labels = static_cast<long long>(starts.labels.size());
   if (starts.stopped) return result;
   Labelling ends;
   if (bidirectional) {
-    ends = grow_labels(f, ng, profit, mu, length_weight, candidate, arc_allowed, PathSide::to_end, half, 0,
+    ends = grow_labels(f, ng, profit, cuts, mu, length_weight, candidate, arc_allowed, PathSide::to_end, half, 0,
                        options.label_limit - result.labels, deadline, found);
     result.labels += static_cast<long long>(ends.labels.size());
     if (ends.stopped) return result;
     bool stopped = false;
-    join_halves(f, ng, mu, length_weight, half, arc_allowed, starts, ends, deadline, found, stopped);
+    join_halves(f, ng, cuts, mu, length_weight, half, arc_allowed, starts, ends, deadline, found, stopped);
     if (stopped) return result;
   }
   result.complete = !starts.truncated;
@@ -428,6 +499,7 @@ struct ScorePolicy {
   // Pricing ignores the length: any order of a route's targets costs the same.
   static constexpr double kLengthWeight = 0.0;
   static constexpr double kStartBound = kInfinity;
+  static constexpr bool kSubsetRowCuts = true;
 
   RouteModel::Shape shape(const TopFormulation& f) const {
     RouteModel::Shape shape;
@@ -453,6 +525,7 @@ struct DistancePolicy {
   using Bound = DistanceBound;
   static constexpr double kLengthWeight = 1.0;
   static constexpr double kStartBound = -kInfinity;
+  static constexpr bool kSubsetRowCuts = false;
   Score min_score = 0;
 
   RouteModel::Shape shape(const TopFormulation& f) const {
@@ -474,6 +547,9 @@ struct DistancePolicy {
   // Nothing can be visited: every solution flies 0, and only a score of 0 is reachable.
   double without_targets() const { return min_score > 0 ? kInfinity : 0.0; }
 };
+
+// Routes an LP solution uses, with their values.
+using UsedColumns = std::vector<std::pair<const std::vector<int>*, double>>;
 
 // The restricted master: a RouteModel with one column per distinct target multiset.
 template <class Policy>
@@ -535,16 +611,35 @@ class Master {
       k = next;
     }
     const Distance length = Policy::kLengthWeight == 0.0 ? 0.0 : route_length(route);
-    const int column = model_.add_route(std::move(rows), score, length);
+    std::vector<std::pair<int, double>> cut_entries;
+    for (std::size_t k = 0; k < cuts_.size(); ++k) {
+      const double coefficient = cut_coefficient(cuts_[k], key);
+      if (coefficient > 0.0) cut_entries.emplace_back(static_cast<int>(k), coefficient);
+    }
+    const int column = model_.add_route(std::move(rows), score, length, std::move(cut_entries));
     routes_.push_back(route);
     if (restrictions_ != nullptr && !usable(route)) model_.set_route_usable(column, false);
     return true;
   }
 
-  // Σ_{i∈r} profit_i − length_weight·length(r) − μ of a route under the given reduced profits.
-  double reduced_profit(const std::vector<int>& route, const std::vector<double>& profit, double mu) const {
+  // The subset-row cut Σ_r ⌊|r ∩ triple| / 2⌋ λ_r <= 1 joins the LP.
+  void add_cut(const std::array<int, 3>& triple) {
+    std::vector<double> coefficients;
+    coefficients.reserve(routes_.size());
+    for (const auto& route : routes_) coefficients.push_back(cut_coefficient(triple, route));
+    model_.add_cut_row(coefficients, 1.0);
+    cuts_.push_back(triple);
+  }
+  const std::vector<std::array<int, 3>>& cuts() const { return cuts_; }
+  double cut_dual(int cut) const { return model_.cut_dual(cut); }
+
+  // Σ_{i∈r} profit_i − length_weight·length(r) − μ of a route under the given reduced profits, less
+  // the cut duals it is charged.
+  double reduced_profit(const std::vector<int>& route, const std::vector<double>& profit, const CutPrices& cuts,
+                        double mu) const {
     double value = -mu;
-    for (const int t : route) value += profit[static_cast<std::size_t>(t)];
+    CutMemory parity;
+    for (const int t : route) value += profit[static_cast<std::size_t>(t)] - cuts.visit(t, parity);
     if (Policy::kLengthWeight != 0.0) value -= Policy::kLengthWeight * route_length(route);
     return value;
   }
@@ -584,6 +679,15 @@ class Master {
   const double* values() const { return model_.lp_values(); }
   double slack() const { return model_.slack_value(); }
 
+  UsedColumns used_columns() const {
+    UsedColumns used;
+    const double* values = model_.lp_values();
+    for (std::size_t c = 0; c < routes_.size(); ++c) {
+      if (values[c] > kUsedColumn) used.emplace_back(&routes_[c], values[c]);
+    }
+    return used;
+  }
+
   // Routes the LP solution uses.
   std::vector<const std::vector<int>*> used_routes() const {
     std::vector<const std::vector<int>*> used;
@@ -595,6 +699,12 @@ class Master {
   }
 
  private:
+  // ⌊visits of the triple / 2⌋ (a route may visit a target twice).
+  static double cut_coefficient(const std::array<int, 3>& triple, const std::vector<int>& route) {
+    long visits = 0;
+    for (const int t : triple) visits += std::count(route.begin(), route.end(), t);
+    return static_cast<double>(visits / 2);
+  }
   static RouteModel::Shape with_slack(RouteModel::Shape shape, double slack_cost) {
     shape.slack_cost = slack_cost;
     return shape;
@@ -634,6 +744,7 @@ class Master {
   const NodeRestrictions* restrictions_ = nullptr;
   std::map<std::vector<int>, int> column_of_;  // target multiset -> column
   std::vector<std::vector<int>> routes_;
+  std::vector<std::array<int, 3>> cuts_;  // subset-row cuts, in the order of their rows
 };
 
 // Grows the ng-sets on the cycles of the used non-elementary routes: every target strictly between
@@ -674,14 +785,85 @@ nlohmann::json column_generation_json(const ColumnGeneration& run, double bound,
 }
 
 // A dual point of the route LP: π per local node (0 at the depots), the reduced profits σ p − π
-// they give, Σ_i rhs_i π_i, μ and σ.
+// they give, the cut duals, Σ_i rhs_i π_i + Σ_k cut duals, μ and σ.
 struct DualPoint {
   std::vector<double> duals;
   std::vector<double> profit;
+  std::vector<double> cut_duals;
   double dual_total = 0.0;
   double mu = 0.0;
   double sigma = 0.0;
 };
+
+// The cuts of positive dual at a point, as pricing charges them.
+CutPrices cut_prices(const std::vector<std::array<int, 3>>& cuts, const DualPoint& point, int nodes) {
+  CutPrices prices;
+  prices.sigma = point.cut_duals;
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    if (point.cut_duals[k] <= kZeroProfit) continue;
+    if (prices.of_node.empty()) prices.of_node.resize(static_cast<std::size_t>(nodes));
+    for (const int t : cuts[k]) prices.of_node[static_cast<std::size_t>(t)].push_back(static_cast<int>(k));
+  }
+  return prices;
+}
+
+// The subset-row cuts over target triples the LP solution violates most, at most `limit` of them and
+// none of `known`. Only triples of targets on fractionally used routes are tried: with elementary
+// routes (the LP solution separation runs on) every target of a violated triple is on one, since
+// an integral route through any of them leaves it no other route.
+std::vector<std::array<int, 3>> violated_subset_rows(const UsedColumns& used,
+                                                     const std::vector<std::array<int, 3>>& known, int targets,
+                                                     int limit, const Deadline& deadline) {
+  std::vector<int> candidate_of(static_cast<std::size_t>(targets + 1), -1);
+  std::vector<int> candidates;
+  for (const auto& [route, value] : used) {
+    if (value >= 1.0 - kUsedColumn) continue;
+    for (const int t : *route) {
+      if (candidate_of[static_cast<std::size_t>(t)] < 0) {
+        candidate_of[static_cast<std::size_t>(t)] = static_cast<int>(candidates.size());
+        candidates.push_back(t);
+      }
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  for (std::size_t c = 0; c < candidates.size(); ++c) {
+    candidate_of[static_cast<std::size_t>(candidates[c])] = static_cast<int>(c);
+  }
+  // visits[c][r]: how often used route r visits candidate c (rows contiguous over routes).
+  const std::size_t routes = used.size();
+  std::vector<std::vector<unsigned char>> visits(candidates.size(), std::vector<unsigned char>(routes, 0));
+  std::vector<double> value(routes);
+  for (std::size_t r = 0; r < routes; ++r) {
+    value[r] = used[r].second;
+    for (const int t : *used[r].first) {
+      const int c = candidate_of[static_cast<std::size_t>(t)];
+      if (c >= 0) ++visits[static_cast<std::size_t>(c)][r];
+    }
+  }
+  std::vector<std::pair<double, std::array<int, 3>>> violated;
+  const std::size_t n = candidates.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    if (deadline.expired()) return {};
+    for (std::size_t b = a + 1; b < n; ++b) {
+      for (std::size_t c = b + 1; c < n; ++c) {
+        double lhs = 0.0;
+        for (std::size_t r = 0; r < routes; ++r) {
+          lhs += value[r] * static_cast<double>((visits[a][r] + visits[b][r] + visits[c][r]) / 2);
+        }
+        if (lhs <= 1.0 + kMinCutViolation) continue;
+        const std::array<int, 3> triple{candidates[a], candidates[b], candidates[c]};
+        if (std::find(known.begin(), known.end(), triple) != known.end()) continue;
+        violated.emplace_back(lhs, triple);
+      }
+    }
+  }
+  std::sort(violated.begin(), violated.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+  std::vector<std::array<int, 3>> chosen;
+  for (std::size_t k = 0; k < violated.size() && static_cast<int>(chosen.size()) < limit; ++k) {
+    chosen.push_back(violated[k].second);
+  }
+  return chosen;
+}
 
 // α·centre + (1 − α)·current: every part is linear in the duals.
 DualPoint mixed(const DualPoint& centre, const DualPoint& current, double alpha) {
@@ -690,6 +872,9 @@ DualPoint mixed(const DualPoint& centre, const DualPoint& current, double alpha)
   for (std::size_t v = 0; v < point.duals.size(); ++v) {
     point.duals[v] = mix(centre.duals[v], current.duals[v]);
     point.profit[v] = mix(centre.profit[v], current.profit[v]);
+  }
+  for (std::size_t k = 0; k < point.cut_duals.size(); ++k) {
+    point.cut_duals[k] = mix(centre.cut_duals[k], current.cut_duals[k]);
   }
   point.dual_total = mix(centre.dual_total, current.dual_total);
   point.mu = mix(centre.mu, current.mu);
@@ -742,11 +927,17 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
       current.profit[at] = current.sigma * static_cast<double>(f.score[at]) - current.duals[at];
       current.dual_total += row_rhs(t) * current.duals[at];
     }
+    current.cut_duals.resize(master.cuts().size());
+    for (std::size_t k = 0; k < current.cut_duals.size(); ++k) {
+      current.cut_duals[k] = master.cut_dual(static_cast<int>(k));
+      current.dual_total += current.cut_duals[k];  // every cut's right-hand side is 1
+    }
     current.mu = master.fleet_dual();
+    const CutPrices current_cuts = cut_prices(master.cuts(), current, f.end_node() + 1);
     // A quick heuristic round first; the exact one only when it finds nothing.
     Pricing pricing;
     if (options.heuristic_labels_per_node > 0) {
-      pricing = price(f, ng, current.profit, current.mu, Policy::kLengthWeight, shortcuts,
+      pricing = price(f, ng, current.profit, current_cuts, current.mu, Policy::kLengthWeight, shortcuts,
                       options.heuristic_labels_per_node, options, restrictions, deadline);
       ++result.heuristic_rounds;
       result.labels += pricing.labels;
@@ -759,8 +950,8 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
     if (alpha < kNegligibleWeight) alpha = 0.0;  // rounding of α − k(1 − α) is not a mix
     unsmoothed_next = false;
     const DualPoint priced_at = alpha > 0.0 ? mixed(*centre, current, alpha) : current;
-    pricing = price(f, ng, priced_at.profit, priced_at.mu, Policy::kLengthWeight, shortcuts, 0, options, restrictions,
-                    deadline);
+    pricing = price(f, ng, priced_at.profit, cut_prices(master.cuts(), priced_at, f.end_node() + 1), priced_at.mu,
+                    Policy::kLengthWeight, shortcuts, 0, options, restrictions, deadline);
     ++result.rounds;
     result.labels += pricing.labels;
     if (!pricing.complete) {
@@ -779,9 +970,22 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
     const double raised_mu = priced_at.mu + std::max(kImprovingProfit, pricing.best);
     const double fleet_term = static_cast<double>(f.uavs) * raised_mu;
     const double lagrangian = policy.lagrangian(priced_at.sigma, priced_at.dual_total, fleet_term);
-    if (Policy::improves(lagrangian, result.bound)) {
-      result.bound = lagrangian;
-      result.target_duals = priced_at.duals;
+    if (Policy::improves(lagrangian, result.bound)) result.bound = lagrangian;
+    // The point without its cut duals, each folded into π by halves over its triple: a route's
+    // charge σ⌊|r ∩ S| / 2⌋ is at most σ|r ∩ S| / 2, so every reduced profit stays at most 0.
+    std::vector<double> folded = priced_at.duals;
+    double folded_total = priced_at.dual_total;
+    for (std::size_t k = 0; k < priced_at.cut_duals.size(); ++k) {
+      folded_total -= priced_at.cut_duals[k];
+      for (const int t : master.cuts()[k]) {
+        folded[static_cast<std::size_t>(t)] += 0.5 * priced_at.cut_duals[k];
+        folded_total += row_rhs(t) * 0.5 * priced_at.cut_duals[k];
+      }
+    }
+    const double point_bound = policy.lagrangian(priced_at.sigma, folded_total, fleet_term);
+    if (std::isnan(result.dual_point_bound) || Policy::improves(point_bound, result.dual_point_bound)) {
+      result.dual_point_bound = point_bound;
+      result.target_duals = std::move(folded);
       result.fleet_dual = raised_mu;
       result.score_dual = priced_at.sigma;
     }
@@ -799,7 +1003,8 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
       // A route the master already has improves nothing, whatever its rounding says.
       if (!master.add(route)) continue;
       ++added;
-      improving = improving || master.reduced_profit(route, current.profit, current.mu) > kImprovingProfit;
+      improving =
+          improving || master.reduced_profit(route, current.profit, current_cuts, current.mu) > kImprovingProfit;
     }
     if (alpha > 0.0) {
       ++result.smoothed_rounds;
@@ -837,14 +1042,32 @@ typename Policy::Bound generate_columns(const TopFormulation& f, const std::vect
   if (targets == 0) {
     result.converged = result.elementary = true;
     result.target_duals.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
-    result.bound = policy.without_targets();
+    result.bound = result.dual_point_bound = policy.without_targets();
     return result;
   }
   Master<Policy> master(f, policy);
   for (int t = 1; t <= targets; ++t) master.add({t});
   for (const auto& route : start_routes) master.add(route);
   Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
-  run_column_generation(f, policy, options, NodeRestrictions{}, shortcuts_hold(f), master, ng, deadline, result);
+  const bool shortcuts = shortcuts_hold(f);
+  run_column_generation(f, policy, options, NodeRestrictions{}, shortcuts, master, ng, deadline, result);
+  if constexpr (Policy::kSubsetRowCuts) {
+    // Cut the elementary LP optimum off and price again, while cuts are found and allowed.
+    const int most = std::clamp(options.subset_row_cuts, 0, RouteBoundOptions::kMaxSubsetRowCuts);
+    while (result.converged && result.elementary && !result.reached_stop && !deadline.expired() &&
+           static_cast<int>(master.cuts().size()) < most) {
+      const int room = most - static_cast<int>(master.cuts().size());
+      const auto found = violated_subset_rows(master.used_columns(), master.cuts(), targets,
+                                              std::min(room, std::max(1, options.cuts_per_round)), deadline);
+      if (found.empty()) break;
+      if (result.cut_rounds == 0) result.bound_before_cuts = result.bound;
+      for (const auto& triple : found) master.add_cut(triple);
+      ++result.cut_rounds;
+      result.converged = result.elementary = false;
+      run_column_generation(f, policy, options, NodeRestrictions{}, shortcuts, master, ng, deadline, result);
+    }
+    result.subset_rows = master.cuts();
+  }
   if (!result.converged && !result.reached_stop) result.stopped = true;
   result.columns = master.columns();
   result.master_routes = master.routes();
@@ -868,7 +1091,14 @@ RoutePrices prices_of(const TopFormulation& f, const ColumnGeneration& run, doub
 
 }  // namespace
 
-nlohmann::json ScoreBound::to_json() const { return column_generation_json(*this, bound, "reached_stop_below", false); }
+nlohmann::json ScoreBound::to_json() const {
+  nlohmann::json json = column_generation_json(*this, bound, "reached_stop_below", false);
+  json["subset_row_cuts"] = subset_rows.size();
+  json["cut_rounds"] = cut_rounds;
+  json["bound_before_cuts"] =
+      std::isfinite(bound_before_cuts) ? nlohmann::json(bound_before_cuts) : nlohmann::json(nullptr);
+  return json;
+}
 nlohmann::json DistanceBound::to_json() const {
   return column_generation_json(*this, bound, "reached_stop_above", true);
 }
@@ -1007,6 +1237,7 @@ ScoreBranching branch_on_targets(const TopFormulation& f, const ScoreBound& root
   for (int t = 1; t <= f.num_targets(); ++t) total_score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
   Master<ScorePolicy> master(f, policy, total_score + 1.0);
   for (const auto& route : root.master_routes) master.add(route);
+  for (const auto& triple : root.subset_rows) master.add_cut(triple);
   Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
   for (std::size_t v = 0; v < root.neighbourhoods.size(); ++v) {
     for (const int u : root.neighbourhoods[v]) ng.add(static_cast<int>(v), u);

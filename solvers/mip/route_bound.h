@@ -14,8 +14,15 @@
 //
 // Whenever a pricing round finishes, the duals give a valid bound Σ π_i + m (μ + max(0, rc*)),
 // so a run stopped by the deadline or the label limit still returns the best bound it proved.
+//
+// Once the score bound's LP is optimal over elementary routes, subset-row cuts on target triples
+// S (Jepsen, Petersen, Spoorendonk and Pisinger 2008),  Σ_r ⌊|r ∩ S| / 2⌋ λ_r <= 1,  valid for any
+// packing of routes, cut off its fractional solution; pricing then charges a route the cut's dual
+// σ_S at every second visit to S (labels remember the parity per cut), the bound gains + Σ σ_S, and
+// column generation goes on. Cuts are separated at the root only; branch-and-price keeps them.
 // The master is a RouteModel (solvers/routes/); what differs between the score bound and the
 // distance bound (objective, score row, bound direction, stop test) is one policy per bound.
+#include <array>
 #include <limits>
 #include <vector>
 
@@ -46,6 +53,11 @@ struct RouteBoundOptions {
   // Weight α of the best-bound duals in the point exact pricing is run at (Wentges smoothing;
   // 0: the master's duals only). In [0, 1).
   double dual_smoothing = 0.5;
+  // Score bound only: subset-row cuts over target triples the root may add in all (0: none; at most
+  // kMaxSubsetRowCuts, the width of a label's cut memory), and per separation round.
+  int subset_row_cuts = 128;
+  int cuts_per_round = 12;
+  static constexpr int kMaxSubsetRowCuts = 128;
 };
 
 // A dual point priced on routes: the reduced profit of route r is
@@ -74,10 +86,14 @@ struct ColumnGeneration {
   double time_s = 0.0;
   // The dual point that gives the bound: π per local node (0 at the depots), μ already raised by
   // the best reduced profit, and σ, the weight of the score in pricing (1 for the score bound).
-  // Empty while the bound is infinite. Route enumeration starts from it.
+  // Empty while the bound is infinite. Route enumeration starts from it. With subset-row cuts the
+  // point keeps no cut duals: each cut's σ_S is folded into π by halves over S, which keeps every
+  // route's reduced profit at most 0, and `dual_point_bound` is what the point proves on its own
+  // (`bound` itself without cuts; looser with them, when the best point is one priced with cuts).
   std::vector<double> target_duals;
   double fleet_dual = 0.0;
   double score_dual = 0.0;
+  double dual_point_bound = std::numeric_limits<double>::quiet_NaN();
   // Where branching goes on from: the master's routes and the ng-sets N(v) per local node as the
   // run left them (v first, then the targets in the order they joined).
   std::vector<std::vector<int>> master_routes;
@@ -88,8 +104,14 @@ struct ColumnGeneration {
 // bound = Σ π + m·μ is an upper bound on the score of any solution.
 struct ScoreBound : ColumnGeneration {
   double bound = std::numeric_limits<double>::infinity();  // +infinity until a pricing round finished
+  // Subset-row cuts: the triples of local targets in the master, the separation rounds that added
+  // them and the bound before the first (+infinity: none separated).
+  std::vector<std::array<int, 3>> subset_rows;
+  int cut_rounds = 0;
+  double bound_before_cuts = std::numeric_limits<double>::infinity();
 
-  // The reduced profits of routes under the dual point that gave `bound` (needs a finite bound).
+  // The reduced profits of routes under the dual point in `target_duals` (its bound is
+  // `dual_point_bound`; needs a finite one).
   RoutePrices prices(const TopFormulation& formulation) const;
   nlohmann::json to_json() const;
 };

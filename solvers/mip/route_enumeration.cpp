@@ -254,7 +254,9 @@ RouteEnumeration enumerate_routes(const TopFormulation& f, const RoutePrices& pr
 }
 
 double score_threshold(const ScoreBound& score_bound, Score target) {
-  return static_cast<double>(target) - score_bound.bound - 1e-6 * std::max(1.0, std::abs(score_bound.bound));
+  // The dual point's own bound: with subset-row cuts, `bound` holds their duals, the point does not.
+  const double bound = score_bound.dual_point_bound;
+  return static_cast<double>(target) - bound - 1e-6 * std::max(1.0, std::abs(bound));
 }
 
 double distance_threshold(const DistanceBound& distance_bound, Distance distance_limit) {
@@ -264,7 +266,7 @@ double distance_threshold(const DistanceBound& distance_bound, Distance distance
 RoutePacking pack_enumerated_routes(const TopFormulation& f, const ScoreBound& bound, Score target,
                                     PackingGoal goal, const EnumerationOptions& options,
                                     const Deadline& deadline) {
-  if (!std::isfinite(bound.bound)) {
+  if (!std::isfinite(bound.bound) || !std::isfinite(bound.dual_point_bound)) {
     RoutePacking none;
     none.target = target;
     none.stopped_by = "targets";

@@ -91,8 +91,8 @@ double score_threshold(const ScoreBound& score_bound, Score target);
 // `distance_limit` (with every route's reduced profit ≤ 0, each is ≥ −(distance_limit − L)).
 double distance_threshold(const DistanceBound& distance_bound, Distance distance_limit);
 
-// With a score bound's dual point and score_threshold: needs a finite `bound` (with its duals) and
-// at most kMaxEnumerationTargets targets.
+// With a score bound's dual point and score_threshold: needs a finite `bound` and
+// `dual_point_bound` (with its duals) and at most kMaxEnumerationTargets targets.
 RoutePacking pack_enumerated_routes(const TopFormulation& formulation, const ScoreBound& bound,
                                     Score target, PackingGoal goal, const EnumerationOptions& options,
                                     const Deadline& deadline);

@@ -26,9 +26,11 @@ RouteModel::RouteModel(Shape shape) : shape_(std::move(shape)) {
 
 int RouteModel::fleet_row() const { return shape_.target_rows == TargetRows::packing ? shape_.targets : 0; }
 
-int RouteModel::add_route(std::vector<int> rows, double score, Distance length) {
+int RouteModel::add_route(std::vector<int> rows, double score, Distance length,
+                          std::vector<std::pair<int, double>> cut_entries) {
   Column column;
   column.rows = std::move(rows);
+  column.cut_entries = std::move(cut_entries);
   column.score = score;
   column.length = length;
   // Coverage: the score is earned by the z columns, not by the route.
@@ -94,8 +96,25 @@ void RouteModel::add_to_lp(const Column& column) {
   }
   entries.insert(shape_.targets, 1.0);
   if (shape_.min_score) entries.insert(shape_.targets + 1, column.score);
+  for (const auto& [cut, coefficient] : column.cut_entries) entries.insert(first_cut_row() + cut, coefficient);
   lp_->addCol(entries, 0.0, COIN_DBL_MAX, column.cost);
 }
+
+int RouteModel::add_cut_row(const std::vector<double>& coefficients, double upper) {
+  if (coefficients.size() != columns_.size()) throw std::invalid_argument("RouteModel: one cut coefficient per route");
+  if (!lp_) load_lp();
+  const int cut = cut_rows_++;
+  CoinPackedVector row;
+  for (std::size_t route = 0; route < columns_.size(); ++route) {
+    if (coefficients[route] == 0.0) continue;
+    row.insert(lp_column(static_cast<int>(route)), coefficients[route]);
+    columns_[route].cut_entries.emplace_back(cut, coefficients[route]);
+  }
+  lp_->addRow(row, -COIN_DBL_MAX, upper);
+  return cut;
+}
+
+double RouteModel::cut_dual(int cut) const { return std::max(0.0, -lp_->getRowPrice()[first_cut_row() + cut]); }
 
 bool RouteModel::solve_lp(const Deadline& deadline) {
   if (!lp_) load_lp();

@@ -6,6 +6,7 @@
 //     s.t. Σ_r a_ir λ_r <= 1            every target row i     (packing)
 //          Σ_r λ_r <= fleet                                     (fleet)
 //          Σ_r score(r) λ_r >= min_score                        (optional score row)
+//          Σ_r b_kr λ_r <= u_k                                   (cut rows, LP only)
 //
 // `a_ir` counts the visits of target i by route r (column generation may hold ng-routes that visit
 // a target twice). With coverage target rows, routes may share targets instead: a column z_i in
@@ -17,6 +18,7 @@
 // solution and the goal its cost weights give (most score, least distance, or score then length).
 #include <limits>
 #include <optional>
+#include <utility>
 #include <vector>
 
 // CbcModel.hpp first: the other CBC headers rely on its declarations.
@@ -60,6 +62,7 @@ class RouteModel {
     double score = 0.0;
     Distance length = 0.0;
     double cost = 0.0;
+    std::vector<std::pair<int, double>> cut_entries;  // (cut row, coefficient b_kr), nonzero only
   };
 
   explicit RouteModel(Shape shape);
@@ -70,8 +73,9 @@ class RouteModel {
   int num_routes() const { return static_cast<int>(columns_.size()); }
   const Column& column(int route) const { return columns_[static_cast<std::size_t>(route)]; }
 
-  // Appends a route column; returns its index.
-  int add_route(std::vector<int> rows, double score, Distance length);
+  // Appends a route column with its coefficients in the cut rows so far; returns its index.
+  int add_route(std::vector<int> rows, double score, Distance length,
+                std::vector<std::pair<int, double>> cut_entries = {});
   // A shorter order of the same targets: the column's length and cost change.
   void set_length(int route, Distance length);
   // Drops the columns (indices ascending); the later ones move down.
@@ -95,6 +99,11 @@ class RouteModel {
   double target_dual(int row) const;
   double fleet_dual() const;
   double score_dual() const;
+  // A cut row Σ_r b_kr λ_r <= upper, one coefficient per route so far (later routes give theirs
+  // to add_route). Returns the cut's index k; its dual (a cost saved per unit, >= 0) is cut_dual(k).
+  int add_cut_row(const std::vector<double>& coefficients, double upper);
+  int num_cut_rows() const { return cut_rows_; }
+  double cut_dual(int cut) const;
 
   // --- The exact model on CBC ---
   struct PackOptions {
@@ -125,6 +134,7 @@ class RouteModel {
 
  private:
   int fleet_row() const;
+  int first_cut_row() const { return shape_.targets + (shape_.min_score ? 2 : 1); }
   // LP column of a route: after the slack columns when there are any.
   int slack_columns() const { return shape_.slack_cost > 0.0 ? shape_.targets + 1 : 0; }
   int lp_column(int route) const { return route + slack_columns(); }
@@ -136,6 +146,7 @@ class RouteModel {
   std::optional<OsiClpSolverInterface> lp_;  // built on the first solve_lp
   bool lp_solved_once_ = false;
   std::vector<char> covered_row_;  // target rows whose lower bound was set (their dual is free)
+  int cut_rows_ = 0;
 };
 
 }  // namespace uavcover

@@ -49,6 +49,7 @@ TEST(BranchAndPrice, FindsAndProvesTheOptimumFromAnyStart) {
   int found = 0;
   int by_arc = 0;
   int by_target = 0;
+  int with_cuts = 0;
   for (int trial = 0; trial < 50; ++trial) {
     const Instance instance = make_instance(random_spec(rng, 10 + static_cast<int>(rng.below(7))));
     const Score best = optimum(instance);
@@ -60,6 +61,8 @@ TEST(BranchAndPrice, FindsAndProvesTheOptimumFromAnyStart) {
     options.dual_smoothing = std::array{0.5, 0.0, 0.9}[static_cast<std::size_t>(trial % 3)];
     const ScoreBound root = mip::compute_score_bound(formulation, {}, options, Deadline());
     ASSERT_TRUE(std::isfinite(root.bound)) << "trial " << trial;
+    // The root's subset-row cuts (on by default) go into every node's master and pricing.
+    with_cuts += root.subset_rows.empty() ? 0 : 1;
     const BranchingOptions branching = branching_for(instance);
     for (const Score start : {Score{0}, std::max<Score>(0, best - branching.step), best}) {
       const ScoreBranching tree = mip::branch_on_targets(formulation, root, start, branching, options, Deadline());
@@ -91,6 +94,7 @@ TEST(BranchAndPrice, FindsAndProvesTheOptimumFromAnyStart) {
   EXPECT_GE(found, 30) << "too few runs found a better solution in the tree";
   EXPECT_GE(by_arc, 3) << "too few runs branched on arcs";
   EXPECT_GE(by_target, 2) << "too few runs branched on targets";
+  EXPECT_GE(with_cuts, 3) << "too few roots had subset-row cuts";
 }
 
 TEST(BranchAndPrice, FromAStarvedRootItStillFindsTheOptimum) {

@@ -354,7 +354,8 @@ TEST(Mip, TheWarmStartHeuristicIsTheOneGivenAtConstruction) {
   params.warm_start_solver = "mmas-ls";  // the parameter names one; the injected one is run
   const SolveResult result = run(make_mip_solver(params, given), instance);
   EXPECT_EQ(calls, 1);
-  EXPECT_NE(seen_seed, SolveContext{}.seed);  // a seed of its own, derived from the run's
+  // The run's own seed: the warm start is what the heuristic alone returns with that seed.
+  EXPECT_EQ(seen_seed, SolveContext{}.seed);
   ASSERT_TRUE(result.stats.optimal);
   // The better of NN and the given heuristic's solution is the warm start.
   const bool oracle_wins =

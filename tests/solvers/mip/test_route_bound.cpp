@@ -5,6 +5,7 @@
 // asked for the optimum, and nothing when asked for more. The distance bound of phase 2: never above
 // the shortest optimal distance, and its enumeration finds that distance.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -20,6 +21,7 @@
 #include "solvers/mip/route_bound.h"
 #include "solvers/mip/route_enumeration.h"
 #include "solvers/mip/top_formulation.h"
+#include "solvers/routes/route_model.h"
 #include "tests/solvers/mip/mip_oracle.h"
 #include "tests/solvers/tiny_instance.h"
 #include "validation/validator.h"
@@ -78,10 +80,13 @@ TEST(RouteBound, ElementaryValueDoesNotDependOnTheStartingNeighbourhoods) {
   int grew = 0;
   for (int trial = 0; trial < 25; ++trial) {
     const Instance instance = make_instance(random_spec(rng, 6 + static_cast<int>(rng.below(6))));
-    RouteBoundOptions smallest;
+    // Without subset-row cuts: which cuts a run separates depends on the LP vertex it ends at.
+    RouteBoundOptions eight;
+    eight.subset_row_cuts = 0;
+    RouteBoundOptions smallest = eight;
     smallest.initial_neighbourhood = 1;
     const ScoreBound from_one = bound_of(instance, smallest);
-    const ScoreBound from_eight = bound_of(instance);
+    const ScoreBound from_eight = bound_of(instance, eight);
     ASSERT_TRUE(from_one.converged && from_eight.converged) << "trial " << trial;
     if (from_one.elementary && from_eight.elementary) {
       EXPECT_NEAR(from_one.lp_value, from_eight.lp_value, 1e-6) << "trial " << trial;
@@ -147,11 +152,13 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
     const mip::TopFormulation formulation = mip::build_formulation(instance);
     ScoreBound bound = mip::compute_score_bound(formulation, {}, {}, Deadline());
     ASSERT_TRUE(bound.converged) << "trial " << trial;
+    // The enumeration prices at the dual point without the subset-row cuts' duals: never tighter.
+    EXPECT_GE(bound.dual_point_bound + 1e-9, bound.bound) << "trial " << trial;
     // The route bound closes nearly every tiny instance by itself. Raising μ keeps the dual point
-    // feasible and loosens the bound by m·raise, leaving a gap the enumeration has to close.
+    // feasible and loosens its bound by m·raise, leaving a gap the enumeration has to close.
     const double raise = 0.6 + 0.4 * rng.uniform();
     bound.fleet_dual += raise;
-    bound.bound += static_cast<double>(instance.uavs()) * raise;
+    bound.dual_point_bound += static_cast<double>(instance.uavs()) * raise;
     // Asked for the optimum: an optimal solution is made of routes above the threshold.
     const mip::RoutePacking at_optimum = mip::pack_enumerated_routes(formulation, bound, best, mip::PackingGoal::most_score, {}, Deadline());
     ASSERT_TRUE(at_optimum.complete) << "trial " << trial << ": " << at_optimum.stopped_by;
@@ -190,7 +197,7 @@ TEST(RouteEnumeration, FindsAnOptimumAndNothingBetter) {
     ASSERT_TRUE(above.complete) << "trial " << trial;
     EXPECT_FALSE(above.found) << "trial " << trial;
     EXPECT_LT(above.best_score, best + 1) << "trial " << trial;
-    gaps += static_cast<double>(best) + 1.0 <= bound.bound ? 1 : 0;
+    gaps += static_cast<double>(best) + 1.0 <= bound.dual_point_bound ? 1 : 0;
   }
   // Most of them need the enumeration (the loosened bound alone does not exclude best + 1).
   EXPECT_GE(gaps, 20);
@@ -291,6 +298,7 @@ TEST(RouteBound, BidirectionalPricingConvergesToTheSameBound) {
     // Exact pricing only: the heuristic rounds would find most columns before it runs.
     RouteBoundOptions exact;
     exact.heuristic_labels_per_node = 0;
+    exact.subset_row_cuts = 0;  // compared LP values need the same cuts: none
     RouteBoundOptions forward_only = exact;
     forward_only.bidirectional = false;
     const ScoreBound both_ways = bound_of(instance, exact);
@@ -319,6 +327,7 @@ TEST(RouteBound, SmoothedDualsConvergeToTheSameBoundAndBoundWhereverTheyStop) {
     RouteBoundOptions plain;
     plain.dual_smoothing = 0.0;
     plain.heuristic_labels_per_node = trial % 4 < 2 ? 0 : 8;
+    plain.subset_row_cuts = 0;  // compared LP values need the same cuts: none
     const ScoreBound reference = bound_of(instance, plain);
     ASSERT_TRUE(reference.converged) << "trial " << trial;
     EXPECT_EQ(reference.smoothed_rounds, 0) << "trial " << trial;
@@ -347,6 +356,90 @@ TEST(RouteBound, SmoothedDualsConvergeToTheSameBoundAndBoundWhereverTheyStop) {
   }
   EXPECT_GE(compared, 50);
   EXPECT_GE(smoothed, 30) << "smoothing was hardly exercised";
+}
+
+// The LP over every elementary route of the instance (brute force) with the given subset-row cuts:
+// what converged column generation over ng-routes with those cuts must reach when its solution is
+// elementary.
+double elementary_lp_with_cuts(const Instance& instance, const mip::TopFormulation& f,
+                               const std::vector<std::array<int, 3>>& cuts) {
+  mip::RoutePrices zero;
+  zero.profit.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+  const std::map<WordSet, Distance> routes = brute_force_routes(instance, f, zero, -1.0);
+  RouteModel::Shape shape;
+  shape.targets = f.num_targets();
+  shape.fleet = f.uavs;
+  RouteModel model(shape);
+  std::vector<std::vector<int>> members;
+  for (const auto& [set, length] : routes) {
+    std::vector<int> rows;
+    double score = 0.0;
+    for (int t = 1; t <= f.num_targets(); ++t) {
+      if (((set[static_cast<std::size_t>((t - 1) / 64)] >> ((t - 1) % 64)) & 1U) == 0) continue;
+      rows.push_back(t - 1);
+      score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
+    }
+    members.push_back(rows);
+    model.add_route(std::move(rows), score, length);
+  }
+  for (const auto& triple : cuts) {
+    std::vector<double> coefficients;
+    for (const auto& rows : members) {
+      int inside = 0;
+      for (const int t : triple) inside += std::count(rows.begin(), rows.end(), t - 1) > 0 ? 1 : 0;
+      coefficients.push_back(static_cast<double>(inside / 2));
+    }
+    model.add_cut_row(coefficients, 1.0);
+  }
+  EXPECT_TRUE(model.solve_lp(Deadline()));
+  return -model.lp_cost();
+}
+
+TEST(RouteBound, SubsetRowCutsTightenTheBoundAndPricingSeesThem) {
+  // With the cuts it separated, the master's elementary LP optimum must be the LP over every
+  // elementary route with those cuts (pricing that ignores or mischarges a cut's dual misses the
+  // routes that beat it), never below the optimum, and never weaker than without cuts.
+  Rng rng(808);
+  int cut = 0;
+  int tighter = 0;
+  int compared = 0;
+  for (int trial = 0; trial < 150; ++trial) {
+    const int size = 8 + static_cast<int>(rng.below(3));
+    const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    const double best = static_cast<double>(optimum(instance));
+    RouteBoundOptions with_cuts;
+    with_cuts.subset_row_cuts = RouteBoundOptions::kMaxSubsetRowCuts;
+    with_cuts.cuts_per_round = 1 + trial % 4;
+    // Heuristic rounds, one-way labelling and smoothing each change which routes pricing offers.
+    with_cuts.heuristic_labels_per_node = trial % 3 == 0 ? 0 : 8;
+    with_cuts.bidirectional = trial % 5 != 0;
+    with_cuts.dual_smoothing = trial % 4 == 1 ? 0.0 : 0.5;
+    RouteBoundOptions plain = with_cuts;  // the same run up to the first cut
+    plain.subset_row_cuts = 0;
+    const ScoreBound without = bound_of(instance, plain);
+    const ScoreBound bound = bound_of(instance, with_cuts);
+    ASSERT_TRUE(without.converged && bound.converged) << "trial " << trial;
+    EXPECT_GE(bound.bound + 1e-6, best) << "trial " << trial;
+    EXPECT_LE(bound.bound, without.bound + 1e-6) << "trial " << trial;
+    EXPECT_GE(bound.dual_point_bound + 1e-9, bound.bound) << "trial " << trial;
+    EXPECT_TRUE(bound.subset_rows.empty() == (bound.cut_rounds == 0)) << "trial " << trial;
+    // Converged, the last round priced the master's duals and found nothing improving: the bound
+    // is the LP with cuts, to pricing's threshold (a missing Σσ or an unpaid join moves it off).
+    EXPECT_GE(bound.bound + 1e-6, bound.lp_value) << "trial " << trial;
+    EXPECT_LE(bound.bound, bound.lp_value + instance.uavs() * 1e-7 + 1e-6) << "trial " << trial;
+    if (bound.subset_rows.empty()) continue;
+    ++cut;
+    tighter += bound.bound < without.bound - 1e-3 ? 1 : 0;
+    EXPECT_NEAR(bound.bound_before_cuts, without.bound, 1e-6) << "trial " << trial;
+    if (!bound.elementary) continue;
+    EXPECT_NEAR(bound.lp_value, elementary_lp_with_cuts(instance, f, bound.subset_rows), 1e-6) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GE(cut, 10) << "cuts were hardly separated";
+  // On instances this small a cut seldom moves the LP value (another vertex has it too).
+  EXPECT_GE(tighter, 1);
+  EXPECT_GE(compared, 10);
 }
 
 TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt) {

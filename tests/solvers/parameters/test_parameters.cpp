@@ -134,7 +134,7 @@ TEST(Parameters, FromJsonRefusesMissingUnknownAndMistypedKeys) {
 // The JSON blocks written into result files before the parameters were declared once (uavcover
 // solve --json at the defaults, before this change): same keys, same values, same types (plus the
 // parameters added since: mip orienteering_model, fleet_edge_bound, enumeration_labels,
-// branch_and_price and dual_smoothing, mmas-ls elite_size and elite_distance).
+// branch_and_price, dual_smoothing and subset_row_cuts, mmas-ls elite_size and elite_distance).
 TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
   const SolverOptions defaults;
   EXPECT_EQ(defaults.nn.to_json().dump(), R"({"rule":"nearest-reachable"})");
@@ -153,7 +153,8 @@ TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
             R"("dual_smoothing":0.5,"enumeration_labels":3000000,)"
             R"("fleet_edge_bound":false,"incompatibility_cuts":true,)"
             R"("log":false,"orienteering_model":true,"route_bound":true,"route_bound_share":0.5,)"
-            R"("route_enumeration":true,"warm_start":true,"warm_start_iterations":100,"warm_start_solver":"mmas-ls"})");
+            R"("route_enumeration":true,"subset_row_cuts":128,"warm_start":true,"warm_start_iterations":100,)"
+            R"("warm_start_solver":"mmas-ls"})");
   EXPECT_EQ(defaults.exact_dp.to_json().dump(), R"({"max_targets":16})");
 }
 
