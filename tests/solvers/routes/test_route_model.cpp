@@ -54,6 +54,37 @@ void expect_score_duals_certify(const RouteModel& model, double value) {
   }
 }
 
+TEST(RouteModel, CutRowsTightenTheLpAndPriceTheirDuals) {
+  // Three routes through two of three targets each, score 2, two UAVs: the LP flies each at ½ for
+  // 3 (every target once, fleet 1.5); only one fits a packing. The row λ_A + λ_B + λ_C <= 1 (the
+  // subset-row cut over the three targets) takes the LP to 2, and its dual σ = 2 certifies it.
+  RouteModel model(packing_shape(3, 2));
+  add_all(model, {{{0, 1}, 2.0, 0.0}, {{1, 2}, 2.0, 0.0}, {{0, 2}, 2.0, 0.0}});
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 3.0, 1e-9);
+  EXPECT_EQ(model.add_cut_row({1.0, 1.0, 1.0}, 1.0), 0);
+  EXPECT_EQ(model.num_cut_rows(), 1);
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 2.0, 1e-9);
+  double dual_total = model.cut_dual(0) + model.shape().fleet * model.fleet_dual();
+  for (int row = 0; row < 3; ++row) dual_total += model.target_dual(row);
+  EXPECT_NEAR(dual_total, 2.0, 1e-9);
+  for (int r = 0; r < 3; ++r) {
+    double priced = model.fleet_dual() + model.cut_dual(0);
+    for (const int row : model.column(r).rows) priced += model.target_dual(row);
+    EXPECT_GE(priced + 1e-9, 2.0) << "route " << r;
+  }
+  // A route added later brings its own coefficient: the route through all three (⌊3/2⌋ = 1).
+  model.add_route({0, 1, 2}, 3.0, 0.0, {{0, 1.0}});
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 3.0, 1e-9);
+  EXPECT_NEAR(model.lp_values()[3], 1.0, 1e-9);
+  // Dropping a column drops its entry in the cut row too.
+  model.remove_routes({3});
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 2.0, 1e-9);
+}
+
 TEST(RouteModel, ScoreLpDualsAreTheUniqueOnesWhenTheFleetIsSlack) {
   // max 2A + 3B + 4C, A and C share target 0, B and C target 1, three UAVs: A + B (5) beats C (4);
   // the fleet row is slack (μ = 0) and A, B in the basis fix π = (2, 3).
