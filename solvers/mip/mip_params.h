@@ -23,8 +23,9 @@ struct MipParams {
   // 0: the master's duals). docs/mip.md measures it.
   double dual_smoothing = 0.5;
   // Subset-row cuts over target triples the root's route LP may add once it is optimal (0: none;
-  // at most 128). docs/mip.md measures them.
-  int subset_row_cuts = 128;
+  // at most kMaxSubsetRowCuts, the width of a label's cut memory). docs/mip.md measures them.
+  static constexpr int kMaxSubsetRowCuts = 128;
+  int subset_row_cuts = kMaxSubsetRowCuts;
   // When the route bound leaves a gap: enumerate the routes a better solution would need and pack
   // them exactly (route_enumeration.h); the same share of the time left.
   bool route_enumeration = true;
@@ -86,7 +87,7 @@ struct MipParams {
             .with_flag("--subset-row-cuts")
             .with_help("subset-row cuts the root's route LP may add once column generation converges")
             .at_least(0)
-            .at_most(128)
+            .at_most(kMaxSubsetRowCuts)
             .zero_meaning("none"),
         param::declare("route_enumeration", &P::route_enumeration)
             .with_flag("--no-route-enumeration")

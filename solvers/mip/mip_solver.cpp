@@ -197,6 +197,8 @@ class ProofPipeline {
     return mip::local_routes(f_, instance_, mip::decode_solution(f_, state_.incumbent.data()));
   }
   Deadline stage_deadline() const { return share_of_time_left(context_.deadline, params_.route_bound_share); }
+  static_assert(MipParams::kMaxSubsetRowCuts == mip::RouteBoundOptions::kMaxSubsetRowCuts,
+                "the parameter's range is what column generation can hold");
   mip::RouteBoundOptions route_bound_options() const {
     mip::RouteBoundOptions options;
     options.dual_smoothing = params_.dual_smoothing;

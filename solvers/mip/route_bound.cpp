@@ -691,10 +691,7 @@ class Master {
   // Routes the LP solution uses.
   std::vector<const std::vector<int>*> used_routes() const {
     std::vector<const std::vector<int>*> used;
-    const double* values = model_.lp_values();
-    for (std::size_t c = 0; c < routes_.size(); ++c) {
-      if (values[c] > kUsedColumn) used.push_back(&routes_[c]);
-    }
+    for (const auto& [route, value] : used_columns()) used.push_back(route);
     return used;
   }
 

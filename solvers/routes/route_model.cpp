@@ -28,6 +28,9 @@ int RouteModel::fleet_row() const { return shape_.target_rows == TargetRows::pac
 
 int RouteModel::add_route(std::vector<int> rows, double score, Distance length,
                           std::vector<std::pair<int, double>> cut_entries) {
+  for (const auto& entry : cut_entries) {
+    if (entry.first < 0 || entry.first >= num_cut_rows()) throw std::invalid_argument("RouteModel: no such cut row");
+  }
   Column column;
   column.rows = std::move(rows);
   column.cut_entries = std::move(cut_entries);
@@ -103,7 +106,7 @@ void RouteModel::add_to_lp(const Column& column) {
 int RouteModel::add_cut_row(const std::vector<double>& coefficients, double upper) {
   if (coefficients.size() != columns_.size()) throw std::invalid_argument("RouteModel: one cut coefficient per route");
   if (!lp_) load_lp();
-  const int cut = cut_rows_++;
+  const int cut = num_cut_rows();
   CoinPackedVector row;
   for (std::size_t route = 0; route < columns_.size(); ++route) {
     if (coefficients[route] == 0.0) continue;

@@ -102,7 +102,7 @@ class RouteModel {
   // A cut row Σ_r b_kr λ_r <= upper, one coefficient per route so far (later routes give theirs
   // to add_route). Returns the cut's index k; its dual (a cost saved per unit, >= 0) is cut_dual(k).
   int add_cut_row(const std::vector<double>& coefficients, double upper);
-  int num_cut_rows() const { return cut_rows_; }
+  int num_cut_rows() const { return lp_ ? lp_->getNumRows() - first_cut_row() : 0; }
   double cut_dual(int cut) const;
 
   // --- The exact model on CBC ---
@@ -146,7 +146,6 @@ class RouteModel {
   std::optional<OsiClpSolverInterface> lp_;  // built on the first solve_lp
   bool lp_solved_once_ = false;
   std::vector<char> covered_row_;  // target rows whose lower bound was set (their dual is free)
-  int cut_rows_ = 0;
 };
 
 }  // namespace uavcover
