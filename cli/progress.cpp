@@ -36,7 +36,9 @@ void ProgressPrinter::emit(const std::string& line) {
 void ProgressPrinter::update(const Progress& progress) {
   std::ostringstream line;
   const double elapsed = std::chrono::duration<double>(Clock::now() - start_).count();
-  line << label_ << ": iteration " << progress.iteration;
+  line << label_ << ": ";
+  if (!progress.stage.empty()) line << progress.stage << ' ';
+  line << "iteration " << progress.iteration;
   if (progress.total_iterations > 0) line << '/' << progress.total_iterations;
   line << "  best " << progress.best_score;
   if (total_score_ > 0) {

@@ -26,6 +26,7 @@ struct Progress {
   Score best_score = 0;
   Distance best_distance = 0.0;
   std::optional<double> bound;  // best upper bound on the score, where the solver has one
+  std::string stage;            // what the solver is doing, where it works in stages ("" otherwise)
 };
 using ProgressCallback = std::function<void(const Progress&)>;
 

@@ -102,12 +102,16 @@ struct PathDirection {
 // and Toth's q-paths without 2-cycles), and a query may name the node the path came from. That
 // still relaxes every elementary path, but not the ng-paths pricing grows (one may turn back to a
 // target outside the neighbourhood it is in), so only route enumeration asks for it.
+//
+// With `visitable` (per local node) the walks visit only the targets it marks: the paths it bounds
+// may visit no others.
 class WalkBound {
  public:
   // Building it costs O(buckets × arcs) (2048 × a million arcs on 1 000 nodes): past `deadline`
   // (may be null) it gives up and is switched off, which prunes nothing and so stays valid.
   WalkBound(const TopFormulation& f, const std::vector<double>& profit, PathSide side = PathSide::from_start,
-            int max_buckets = 2048, const Deadline* deadline = nullptr, bool two_cycle_free = false)
+            int max_buckets = 2048, const Deadline* deadline = nullptr, bool two_cycle_free = false,
+            const std::vector<char>* visitable = nullptr)
       : nodes_(f.end_node() + 1), two_cycle_free_(two_cycle_free) {
     Distance shortest = std::numeric_limits<Distance>::infinity();
     for (const Arc& arc : f.arcs) {
@@ -127,6 +131,22 @@ class WalkBound {
     // The walk continues from v over its arcs out (towards the end) or in (back to the start).
     const PathDirection direction(f, side);
     const int goal = direction.other_depot;
+    // The arcs a walk may take, per node; whether one of them stays within a bucket (into a
+    // target): only then can a bucket's values depend on each other and need more than one pass.
+    std::vector<std::vector<int>> arcs_on(static_cast<std::size_t>(nodes_));
+    bool same_bucket_steps = false;
+    for (int v = 0; v < nodes_; ++v) {
+      const auto barred = [&](int u) {
+        return visitable != nullptr && f.is_target(u) && !(*visitable)[static_cast<std::size_t>(u)];
+      };
+      if (v == goal || barred(v)) continue;
+      for (int a : direction.arcs_on[static_cast<std::size_t>(v)]) {
+        const int next = direction.next(f.arcs[static_cast<std::size_t>(a)]);
+        if (next != goal && barred(next)) continue;
+        arcs_on[static_cast<std::size_t>(v)].push_back(a);
+        same_bucket_steps = same_bucket_steps || (next != goal && rounded[static_cast<std::size_t>(a)] == 0);
+      }
+    }
     for (int b = 0; b < buckets_; ++b) {
       // Within a bucket, zero-length arcs chain: relax until nothing changes (a gaining cycle of
       // them would never stop, so after `nodes` passes the bound gives up).
@@ -142,7 +162,7 @@ class WalkBound {
           double value = kNone;
           int step = -1;
           double other = kNone;
-          for (int a : direction.arcs_on[static_cast<std::size_t>(v)]) {
+          for (int a : arcs_on[static_cast<std::size_t>(v)]) {
             const int left = b - rounded[static_cast<std::size_t>(a)];
             if (left < 0) continue;
             const Arc& arc = f.arcs[static_cast<std::size_t>(a)];
@@ -178,7 +198,7 @@ class WalkBound {
             }
           }
         }
-        if (!changed) break;
+        if (!changed || !same_bucket_steps) break;
         if (pass > nodes_) {
           usable_ = false;
           return;
@@ -228,7 +248,7 @@ class ProspectBound {
                 PathSide side = PathSide::from_start, const Deadline* deadline = nullptr, bool two_cycle_free = false)
       : range_limit_(f.range_limit),
         knapsack_(f, profit, candidate),
-        walk_(f, profit, side, 2048, deadline, two_cycle_free) {}
+        walk_(f, profit, side, 2048, deadline, two_cycle_free, &candidate) {}
   // `from`: the node the path came from, which a two-cycle-free walk does not step back to.
   double operator()(int node, Distance flown, int from = -1) const {
     const Distance left = range_limit_ - flown;

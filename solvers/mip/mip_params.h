@@ -26,6 +26,10 @@ struct MipParams {
   // at most kMaxSubsetRowCuts, the width of a label's cut memory). docs/mip.md measures them.
   static constexpr int kMaxSubsetRowCuts = 128;
   int subset_row_cuts = kMaxSubsetRowCuts;
+  // Each cut remembers a route's visits only within the targets the LP solution it cut off needs
+  // (limited memory, route_bound.h). Off by default: weaker cuts, and on Chao set 4 no faster
+  // (docs/mip.md).
+  bool limited_memory_cuts = false;
   // When the route bound leaves a gap: enumerate the routes a better solution would need and pack
   // them exactly (route_enumeration.h); the same share of the time left.
   bool route_enumeration = true;
@@ -89,6 +93,9 @@ struct MipParams {
             .at_least(0)
             .at_most(kMaxSubsetRowCuts)
             .zero_meaning("none"),
+        param::declare("limited_memory_cuts", &P::limited_memory_cuts)
+            .with_flag("--limited-memory-cuts")
+            .with_help("subset-row cuts remember visits only where the LP solution they cut off needs it"),
         param::declare("route_enumeration", &P::route_enumeration)
             .with_flag("--no-route-enumeration")
             .with_help("no route enumeration when the route bound leaves a gap"),

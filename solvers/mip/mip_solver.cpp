@@ -203,6 +203,7 @@ class ProofPipeline {
     mip::RouteBoundOptions options;
     options.dual_smoothing = params_.dual_smoothing;
     options.subset_row_cuts = params_.subset_row_cuts;
+    options.limited_memory_cuts = params_.limited_memory_cuts;
     return options;
   }
   mip::EnumerationOptions enumeration_options() const {
@@ -221,6 +222,8 @@ class ProofPipeline {
   void accept_packing(const mip::RoutePacking& packing, Distance limit, double time_s);
   PhaseSetup phase_setup();
   void report_progress(const CbcModel& model) const;
+  // A route stage's progress: its iterations (pricing rounds, tree nodes) and its bound on the score.
+  void report_stage_progress(const char* stage, long long iteration, double bound) const;
 
   const TopFormulation& f_;
   const Instance& instance_;
@@ -270,6 +273,9 @@ std::optional<ScoreColumnGenerationReport> ProofPipeline::score_column_generatio
   if (have_start) {
     const double next_step = static_cast<double>(state_.incumbent_score + granularity_);
     options.stop_below = next_step - kStopBelowMargin * std::max(1.0, next_step);
+  }
+  if (context_.progress) {
+    options.on_round = [this](int rounds, double bound) { report_stage_progress("route bound", rounds, bound); };
   }
   ScoreColumnGenerationReport report;
   report.bound = mip::compute_score_bound(f_, mip::local_routes(f_, instance_, warm ? warm->solution : Solution{}),
@@ -349,6 +355,11 @@ std::optional<ScoreBranchingReport> ProofPipeline::score_branching() {
   mip::BranchingOptions branching;
   branching.step = granularity_;
   branching.relative_margin = kStopBelowMargin;
+  if (context_.progress) {
+    branching.on_node = [this](int nodes, double bound, Score) {
+      report_stage_progress("branch-and-price", nodes, bound);
+    };
+  }
   report.branching = mip::branch_on_targets(f_, *state_.route_bound, state_.incumbent_score, branching,
                                             route_bound_options(), stage_deadline());
   const mip::ScoreBranching& tree = report.branching;
@@ -380,6 +391,7 @@ void ProofPipeline::build_arc_model() {
 void ProofPipeline::report_progress(const CbcModel& model) const {
   if (!context_.progress) return;
   Progress progress;
+  progress.stage = in_distance_phase_ ? "distance branch-and-cut" : "score branch-and-cut";
   progress.iteration = model.getNodeCount();
   if (model.bestSolution() != nullptr) {
     std::vector<double> values(model.bestSolution(), model.bestSolution() + f_.num_columns());
@@ -390,6 +402,18 @@ void ProofPipeline::report_progress(const CbcModel& model) const {
                        ? static_cast<double>(state_.incumbent_score)
                        : static_cast<double>(std::min(state_.score_cap,
                                                       round_score_bound(-model.getBestPossibleObjValue(), granularity_)));
+  context_.progress(progress);
+}
+
+void ProofPipeline::report_stage_progress(const char* stage, long long iteration, double bound) const {
+  Progress progress;
+  progress.stage = stage;
+  progress.iteration = iteration;
+  if (!state_.incumbent.empty()) {
+    progress.best_score = state_.incumbent_score;
+    progress.best_distance = distance_of(f_, state_.incumbent.data());
+  }
+  if (std::isfinite(bound)) progress.bound = bound;
   context_.progress(progress);
 }
 
@@ -716,6 +740,7 @@ class OrienteeringPath {
     if (context_.progress) {
       setup.report = [this, distance](const CbcModel& model) {
         Progress progress;
+        progress.stage = distance ? "distance orienteering" : "score orienteering";
         progress.iteration = model.getNodeCount();
         if (model.bestSolution() != nullptr) {
           progress.best_score = score_of(model.bestSolution());

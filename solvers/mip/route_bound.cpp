@@ -6,10 +6,12 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <optional>
 #include <queue>
+#include <stdexcept>
 #include <utility>
 
 #include "solvers/flat_index.h"
@@ -116,6 +118,7 @@ class CutMemory {
  public:
   bool odd(int cut) const { return ((words_[word(cut)] >> bit(cut)) & 1U) != 0; }
   void flip(int cut) { words_[word(cut)] ^= std::uint64_t{1} << bit(cut); }
+  void set(int cut) { words_[word(cut)] |= std::uint64_t{1} << bit(cut); }
   // The cuts odd in both.
   CutMemory both(const CutMemory& other) const {
     CutMemory result;
@@ -154,14 +157,18 @@ struct Label {
 };
 
 // The subset-row cuts pricing charges (those with a positive dual): per local node the cuts whose
-// triple holds it, and each cut's dual σ. Every second visit to a cut's triple pays its σ.
+// triple holds it and those whose memory does, and each cut's dual σ. Every second visit to a cut's
+// triple within its memory pays its σ.
 struct CutPrices {
   std::vector<std::vector<int>> of_node;  // empty: no cut is charged
+  std::vector<CutMemory> kept_at;
   std::vector<double> sigma;
 
-  // Visiting `node`: flips the parities in `memory`, returns the duals charged.
+  // Visiting `node`: forgets the parities of the cuts whose memory misses it, flips those of its
+  // triples and returns the duals charged.
   double visit(int node, CutMemory& memory) const {
     if (of_node.empty()) return 0.0;
+    memory = memory.both(kept_at[static_cast<std::size_t>(node)]);
     double charge = 0.0;
     for (const int k : of_node[static_cast<std::size_t>(node)]) {
       if (memory.odd(k)) charge += sigma[static_cast<std::size_t>(k)];
@@ -582,9 +589,8 @@ class Master {
   // Adds the route unless the master has one with the same targets; true when added. When the
   // length is priced, a shorter ordering of a set it has replaces that column's route and cost.
   bool add(const std::vector<int>& route) {
-    std::vector<int> key = route;
-    std::sort(key.begin(), key.end());
     if (route.empty()) return false;
+    const std::vector<int> key = column_key(route);
     const auto [known, inserted] = column_of_.try_emplace(key, static_cast<int>(routes_.size()));
     if (!inserted) {
       auto& existing = routes_[static_cast<std::size_t>(known->second)];
@@ -603,18 +609,16 @@ class Master {
     }
     std::vector<int> rows;
     double score = 0.0;
-    for (std::size_t k = 0; k < key.size();) {
-      std::size_t next = k;
-      while (next < key.size() && key[next] == key[k]) ++next;
-      rows.insert(rows.end(), next - k, key[k] - 1);
-      score += static_cast<double>(next - k) * static_cast<double>(f_.score[static_cast<std::size_t>(key[k])]);
-      k = next;
+    for (const int t : route) {
+      rows.push_back(t - 1);
+      score += static_cast<double>(f_.score[static_cast<std::size_t>(t)]);
     }
+    std::sort(rows.begin(), rows.end());
     const Distance length = Policy::kLengthWeight == 0.0 ? 0.0 : route_length(route);
     std::vector<std::pair<int, double>> cut_entries;
     for (std::size_t k = 0; k < cuts_.size(); ++k) {
-      const double coefficient = cut_coefficient(cuts_[k], key);
-      if (coefficient > 0.0) cut_entries.emplace_back(static_cast<int>(k), coefficient);
+      const int coefficient = subset_row_coefficient(cuts_[k], route);
+      if (coefficient > 0) cut_entries.emplace_back(static_cast<int>(k), static_cast<double>(coefficient));
     }
     const int column = model_.add_route(std::move(rows), score, length, std::move(cut_entries));
     routes_.push_back(route);
@@ -622,15 +626,19 @@ class Master {
     return true;
   }
 
-  // The subset-row cut Σ_r ⌊|r ∩ triple| / 2⌋ λ_r <= 1 joins the LP.
-  void add_cut(const std::array<int, 3>& triple) {
+  // The route flies within the range.
+  bool fits(const std::vector<int>& route) const { return route_length(route) <= f_.range_limit; }
+
+  // The subset-row cut Σ_r α(r) λ_r <= 1 joins the LP.
+  void add_cut(const SubsetRow& cut) {
     std::vector<double> coefficients;
     coefficients.reserve(routes_.size());
-    for (const auto& route : routes_) coefficients.push_back(cut_coefficient(triple, route));
+    for (const auto& route : routes_) coefficients.push_back(static_cast<double>(subset_row_coefficient(cut, route)));
     model_.add_cut_row(coefficients, 1.0);
-    cuts_.push_back(triple);
+    cuts_.push_back(cut);
+    rebuild_column_keys();  // the keys hold every cut's coefficient
   }
-  const std::vector<std::array<int, 3>>& cuts() const { return cuts_; }
+  const std::vector<SubsetRow>& cuts() const { return cuts_; }
   double cut_dual(int cut) const { return model_.cut_dual(cut); }
 
   // Σ_{i∈r} profit_i − length_weight·length(r) − μ of a route under the given reduced profits, less
@@ -663,13 +671,7 @@ class Master {
     if (doomed.empty()) return;
     model_.remove_routes(doomed);
     for (auto it = doomed.rbegin(); it != doomed.rend(); ++it) routes_.erase(routes_.begin() + *it);
-    // The columns after each dropped one moved down.
-    column_of_.clear();
-    for (std::size_t c = 0; c < routes_.size(); ++c) {
-      std::vector<int> key = routes_[c];
-      std::sort(key.begin(), key.end());
-      column_of_.emplace(std::move(key), static_cast<int>(c));
-    }
+    rebuild_column_keys();  // the columns after each dropped one moved down
   }
   // Bounds on how often the LP covers `target` (branch-and-price's restrictions).
   void restrict_target(int target, double lower, double upper) {
@@ -696,11 +698,20 @@ class Master {
   }
 
  private:
-  // ⌊visits of the triple / 2⌋ (a route may visit a target twice).
-  static double cut_coefficient(const std::array<int, 3>& triple, const std::vector<int>& route) {
-    long visits = 0;
-    for (const int t : triple) visits += std::count(route.begin(), route.end(), t);
-    return static_cast<double>(visits / 2);
+  // A column's targets (a multiset) and, with cuts, its coefficient in each: with limited memory
+  // two orders of the same targets may differ in the cuts, and the one that pays less must not be
+  // turned away as known.
+  std::vector<int> column_key(const std::vector<int>& route) const {
+    std::vector<int> key = route;
+    std::sort(key.begin(), key.end());
+    if (cuts_.empty()) return key;
+    key.push_back(-1);
+    for (const SubsetRow& cut : cuts_) key.push_back(subset_row_coefficient(cut, route));
+    return key;
+  }
+  void rebuild_column_keys() {
+    column_of_.clear();
+    for (std::size_t c = 0; c < routes_.size(); ++c) column_of_.emplace(column_key(routes_[c]), static_cast<int>(c));
   }
   static RouteModel::Shape with_slack(RouteModel::Shape shape, double slack_cost) {
     shape.slack_cost = slack_cost;
@@ -739,9 +750,9 @@ class Master {
   std::vector<Distance> length_;  // arc lengths by (tail, head); +infinity where there is no arc
   std::vector<int> arc_of_;       // arc indices by (tail, head); -1 where there is no arc
   const NodeRestrictions* restrictions_ = nullptr;
-  std::map<std::vector<int>, int> column_of_;  // target multiset -> column
+  std::map<std::vector<int>, int> column_of_;  // column_key -> column
   std::vector<std::vector<int>> routes_;
-  std::vector<std::array<int, 3>> cuts_;  // subset-row cuts, in the order of their rows
+  std::vector<SubsetRow> cuts_;  // subset-row cuts, in the order of their rows
 };
 
 // Grows the ng-sets on the cycles of the used non-elementary routes: every target strictly between
@@ -793,24 +804,58 @@ struct DualPoint {
 };
 
 // The cuts of positive dual at a point, as pricing charges them.
-CutPrices cut_prices(const std::vector<std::array<int, 3>>& cuts, const DualPoint& point, int nodes) {
+CutPrices cut_prices(const std::vector<SubsetRow>& cuts, const DualPoint& point, int nodes) {
   CutPrices prices;
   prices.sigma = point.cut_duals;
   for (std::size_t k = 0; k < cuts.size(); ++k) {
     if (point.cut_duals[k] <= kZeroProfit) continue;
-    if (prices.of_node.empty()) prices.of_node.resize(static_cast<std::size_t>(nodes));
-    for (const int t : cuts[k]) prices.of_node[static_cast<std::size_t>(t)].push_back(static_cast<int>(k));
+    if (prices.of_node.empty()) {
+      prices.of_node.resize(static_cast<std::size_t>(nodes));
+      prices.kept_at.resize(static_cast<std::size_t>(nodes));
+    }
+    for (const int t : cuts[k].triple) prices.of_node[static_cast<std::size_t>(t)].push_back(static_cast<int>(k));
+    for (const int t : cuts[k].memory) prices.kept_at[static_cast<std::size_t>(t)].set(static_cast<int>(k));
   }
   return prices;
 }
 
-// The subset-row cuts over target triples the LP solution violates most, at most `limit` of them and
-// none of `known`. Only triples of targets on fractionally used routes are tried: with elementary
-// routes (the LP solution separation runs on) every target of a violated triple is on one, since
-// an integral route through any of them leaves it no other route.
-std::vector<std::array<int, 3>> violated_subset_rows(const UsedColumns& used,
-                                                     const std::vector<std::array<int, 3>>& known, int targets,
-                                                     int limit, const Deadline& deadline) {
+// The memory a new cut needs to keep the coefficient ⌊|r ∩ S| / 2⌋ of every route the LP solution
+// uses: the triple and each target a route passes between the two visits of a pair it is charged
+// for (the first and second visit, the third and fourth, ...). Without `limited`, every target.
+std::vector<int> cut_memory(const std::array<int, 3>& triple, const UsedColumns& used, int targets, bool limited) {
+  std::vector<char> kept(static_cast<std::size_t>(targets + 1), limited ? 0 : 1);
+  for (const int t : triple) kept[static_cast<std::size_t>(t)] = 1;
+  const auto in_triple = [&](int t) { return std::find(triple.begin(), triple.end(), t) != triple.end(); };
+  if (limited) {
+    for (const auto& [route, value] : used) {
+      std::size_t opened = route->size();  // the position of a visit waiting for its pair
+      for (std::size_t k = 0; k < route->size(); ++k) {
+        if (!in_triple((*route)[k])) continue;
+        if (opened == route->size()) {
+          opened = k;
+          continue;
+        }
+        for (std::size_t between = opened + 1; between < k; ++between) {
+          kept[static_cast<std::size_t>((*route)[between])] = 1;
+        }
+        opened = route->size();
+      }
+    }
+  }
+  std::vector<int> memory;
+  for (int t = 1; t <= targets; ++t) {
+    if (kept[static_cast<std::size_t>(t)]) memory.push_back(t);
+  }
+  return memory;
+}
+
+// The subset-row cuts over target triples the LP solution violates most with every target in
+// memory, most violated first, at most `limit` of them. Only triples of targets on fractionally
+// used routes are tried: with elementary routes (the LP solution separation runs on) every target
+// of a violated triple is on one, since an integral route through any of them leaves it no other
+// route.
+std::vector<std::array<int, 3>> violated_subset_rows(const UsedColumns& used, int targets, int limit,
+                                                     const Deadline& deadline) {
   std::vector<int> candidate_of(static_cast<std::size_t>(targets + 1), -1);
   std::vector<int> candidates;
   for (const auto& [route, value] : used) {
@@ -848,9 +893,7 @@ std::vector<std::array<int, 3>> violated_subset_rows(const UsedColumns& used,
           lhs += value[r] * static_cast<double>((visits[a][r] + visits[b][r] + visits[c][r]) / 2);
         }
         if (lhs <= 1.0 + kMinCutViolation) continue;
-        const std::array<int, 3> triple{candidates[a], candidates[b], candidates[c]};
-        if (std::find(known.begin(), known.end(), triple) != known.end()) continue;
-        violated.emplace_back(lhs, triple);
+        violated.emplace_back(lhs, std::array<int, 3>{candidates[a], candidates[b], candidates[c]});
       }
     }
   }
@@ -858,6 +901,29 @@ std::vector<std::array<int, 3>> violated_subset_rows(const UsedColumns& used,
   std::vector<std::array<int, 3>> chosen;
   for (std::size_t k = 0; k < violated.size() && static_cast<int>(chosen.size()) < limit; ++k) {
     chosen.push_back(violated[k].second);
+  }
+  return chosen;
+}
+
+// The cuts to add next, at most `limit`: the most violated triples with the memory the LP solution
+// needs. A triple the master has is added again only when that memory is more than it has (the LP
+// satisfies the row it has, so its memory missed a stretch), with both memories.
+std::vector<SubsetRow> new_subset_rows(const std::vector<SubsetRow>& known, const UsedColumns& used, int targets,
+                                       int limit, bool limited, const Deadline& deadline) {
+  std::vector<SubsetRow> chosen;
+  for (const auto& triple : violated_subset_rows(used, targets, static_cast<int>(known.size()) + limit, deadline)) {
+    if (static_cast<int>(chosen.size()) >= limit) break;
+    SubsetRow cut{triple, cut_memory(triple, used, targets, limited)};
+    bool has_it = false;
+    for (const SubsetRow& old : known) {
+      if (old.triple != triple) continue;
+      std::vector<int> both;
+      std::set_union(old.memory.begin(), old.memory.end(), cut.memory.begin(), cut.memory.end(),
+                     std::back_inserter(both));
+      has_it = has_it || both.size() == old.memory.size();
+      cut.memory = std::move(both);
+    }
+    if (!has_it) chosen.push_back(std::move(cut));
   }
   return chosen;
 }
@@ -968,13 +1034,14 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
     const double fleet_term = static_cast<double>(f.uavs) * raised_mu;
     const double lagrangian = policy.lagrangian(priced_at.sigma, priced_at.dual_total, fleet_term);
     if (Policy::improves(lagrangian, result.bound)) result.bound = lagrangian;
+    if (options.on_round) options.on_round(result.rounds, result.bound);
     // The point without its cut duals, each folded into π by halves over its triple: a route's
     // charge σ⌊|r ∩ S| / 2⌋ is at most σ|r ∩ S| / 2, so every reduced profit stays at most 0.
     std::vector<double> folded = priced_at.duals;
     double folded_total = priced_at.dual_total;
     for (std::size_t k = 0; k < priced_at.cut_duals.size(); ++k) {
       folded_total -= priced_at.cut_duals[k];
-      for (const int t : master.cuts()[k]) {
+      for (const int t : master.cuts()[k].triple) {
         folded[static_cast<std::size_t>(t)] += 0.5 * priced_at.cut_duals[k];
         folded_total += row_rhs(t) * 0.5 * priced_at.cut_duals[k];
       }
@@ -1027,6 +1094,21 @@ void run_column_generation(const TopFormulation& f, const Policy& policy, const 
   }
 }
 
+// A cut given from outside, as the master needs it (else std::invalid_argument).
+const SubsetRow& checked_cut(const SubsetRow& cut, int targets) {
+  const auto& [a, b, c] = cut.triple;
+  const bool distinct = a != b && b != c && a != c;
+  const bool in_range =
+      std::all_of(cut.memory.begin(), cut.memory.end(), [&](int t) { return t >= 1 && t <= targets; });
+  const bool holds_triple = std::all_of(cut.triple.begin(), cut.triple.end(), [&](int t) {
+    return std::binary_search(cut.memory.begin(), cut.memory.end(), t);
+  });
+  if (!distinct || !in_range || !std::is_sorted(cut.memory.begin(), cut.memory.end()) || !holds_triple) {
+    throw std::invalid_argument("a subset-row cut needs three distinct targets and a sorted memory holding them");
+  }
+  return cut;
+}
+
 // Column generation for either bound.
 template <class Policy>
 typename Policy::Bound generate_columns(const TopFormulation& f, const std::vector<std::vector<int>>& start_routes,
@@ -1043,22 +1125,31 @@ typename Policy::Bound generate_columns(const TopFormulation& f, const std::vect
     return result;
   }
   Master<Policy> master(f, policy);
-  for (int t = 1; t <= targets; ++t) master.add({t});
+  // Without the triangle inequality a target may be reachable only on a longer route: its own
+  // route is no column then (an LP solution using it would be no solution).
+  for (int t = 1; t <= targets; ++t) {
+    if (master.fits({t})) master.add({t});
+  }
   for (const auto& route : start_routes) master.add(route);
+  if constexpr (Policy::kSubsetRowCuts) {
+    for (const SubsetRow& cut : options.start_cuts) master.add_cut(checked_cut(cut, targets));
+  }
   Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
   const bool shortcuts = shortcuts_hold(f);
   run_column_generation(f, policy, options, NodeRestrictions{}, shortcuts, master, ng, deadline, result);
   if constexpr (Policy::kSubsetRowCuts) {
     // Cut the elementary LP optimum off and price again, while cuts are found and allowed.
     const int most = std::clamp(options.subset_row_cuts, 0, RouteBoundOptions::kMaxSubsetRowCuts);
+    if (static_cast<int>(options.start_cuts.size()) > most) throw std::invalid_argument("more start cuts than allowed");
     while (result.converged && result.elementary && !result.reached_stop && !deadline.expired() &&
            static_cast<int>(master.cuts().size()) < most) {
       const int room = most - static_cast<int>(master.cuts().size());
-      const auto found = violated_subset_rows(master.used_columns(), master.cuts(), targets,
-                                              std::min(room, std::max(1, options.cuts_per_round)), deadline);
+      const UsedColumns used = master.used_columns();
+      const int limit = std::min(room, std::max(1, options.cuts_per_round));
+      const auto found = new_subset_rows(master.cuts(), used, targets, limit, options.limited_memory_cuts, deadline);
       if (found.empty()) break;
       if (result.cut_rounds == 0) result.bound_before_cuts = result.bound;
-      for (const auto& triple : found) master.add_cut(triple);
+      for (const SubsetRow& cut : found) master.add_cut(cut);
       ++result.cut_rounds;
       result.converged = result.elementary = false;
       run_column_generation(f, policy, options, NodeRestrictions{}, shortcuts, master, ng, deadline, result);
@@ -1088,10 +1179,30 @@ RoutePrices prices_of(const TopFormulation& f, const ColumnGeneration& run, doub
 
 }  // namespace
 
+int subset_row_coefficient(const SubsetRow& cut, const std::vector<int>& route) {
+  const auto holds = [](const auto& set, int t) { return std::find(set.begin(), set.end(), t) != set.end(); };
+  int coefficient = 0;
+  bool odd = false;  // visits of the triple since the stretch within the memory began
+  for (const int t : route) {
+    if (holds(cut.triple, t)) {
+      coefficient += odd ? 1 : 0;
+      odd = !odd;
+    } else if (!std::binary_search(cut.memory.begin(), cut.memory.end(), t)) {
+      odd = false;
+    }
+  }
+  return coefficient;
+}
+
 nlohmann::json ScoreBound::to_json() const {
   nlohmann::json json = column_generation_json(*this, bound, "reached_stop_below", false);
   json["subset_row_cuts"] = subset_rows.size();
   json["cut_rounds"] = cut_rounds;
+  // How many targets a cut remembers on average (its triple included).
+  double memory = 0.0;
+  for (const SubsetRow& cut : subset_rows) memory += static_cast<double>(cut.memory.size());
+  json["cut_memory_mean"] =
+      subset_rows.empty() ? nlohmann::json(nullptr) : nlohmann::json(memory / static_cast<double>(subset_rows.size()));
   json["bound_before_cuts"] =
       std::isfinite(bound_before_cuts) ? nlohmann::json(bound_before_cuts) : nlohmann::json(nullptr);
   return json;
@@ -1234,7 +1345,7 @@ ScoreBranching branch_on_targets(const TopFormulation& f, const ScoreBound& root
   for (int t = 1; t <= f.num_targets(); ++t) total_score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
   Master<ScorePolicy> master(f, policy, total_score + 1.0);
   for (const auto& route : root.master_routes) master.add(route);
-  for (const auto& triple : root.subset_rows) master.add_cut(triple);
+  for (const SubsetRow& cut : root.subset_rows) master.add_cut(cut);
   Neighbourhoods ng(f, options.initial_neighbourhood, options.max_neighbourhood);
   for (std::size_t v = 0; v < root.neighbourhoods.size(); ++v) {
     for (const int u : root.neighbourhoods[v]) ng.add(static_cast<int>(v), u);
@@ -1249,6 +1360,10 @@ ScoreBranching branch_on_targets(const TopFormulation& f, const ScoreBound& root
     if (deadline.expired() || result.nodes >= branching.node_limit) {
       result.stopped = true;
       break;
+    }
+    if (branching.on_node) {
+      const double tree_bound = std::min(root.bound, std::max(closed_bound, open.front().bound));
+      branching.on_node(result.nodes, tree_bound, result.incumbent);
     }
     std::pop_heap(open.begin(), open.end(), LowerBound{});
     BranchNode node = std::move(open.back());
@@ -1270,6 +1385,7 @@ ScoreBranching branch_on_targets(const TopFormulation& f, const ScoreBound& root
     }
     master.restrict_routes(&restrictions);
     RouteBoundOptions node_options = options;
+    node_options.on_round = nullptr;  // the tree reports per node
     node_options.stop_below = threshold();
     node_options.stop_at_lp = threshold();
     ScoreBound priced;

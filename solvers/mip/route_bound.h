@@ -19,10 +19,12 @@
 // S (Jepsen, Petersen, Spoorendonk and Pisinger 2008),  Σ_r ⌊|r ∩ S| / 2⌋ λ_r <= 1,  valid for any
 // packing of routes, cut off its fractional solution; pricing then charges a route the cut's dual
 // σ_S at every second visit to S (labels remember the parity per cut), the bound gains + Σ σ_S, and
-// column generation goes on. Cuts are separated at the root only; branch-and-price keeps them.
+// column generation goes on. By default each cut's memory is limited (SubsetRow). Cuts are
+// separated at the root only; branch-and-price keeps them.
 // The master is a RouteModel (solvers/routes/); what differs between the score bound and the
 // distance bound (objective, score row, bound direction, stop test) is one policy per bound.
 #include <array>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -32,6 +34,17 @@
 #include "solvers/mip/top_formulation.h"
 
 namespace uavcover::mip {
+
+// A subset-row cut Σ_r α(r) λ_r <= 1 over a triple of local targets. With memory M, a route's
+// coefficient α(r) sums ⌊visits of the triple / 2⌋ over the stretches of r within M (a target
+// outside M ends a stretch); M holds the triple, and with M = every target α(r) = ⌊|r ∩ S| / 2⌋.
+// Any α(r) <= ⌊|r ∩ S| / 2⌋ keeps the cut valid for every packing of routes.
+struct SubsetRow {
+  std::array<int, 3> triple{};
+  std::vector<int> memory;  // sorted local targets
+};
+// α(r) of the cut for a route (local targets in visiting order).
+int subset_row_coefficient(const SubsetRow& cut, const std::vector<int>& route);
 
 struct RouteBoundOptions {
   int initial_neighbourhood = 8;   // ng-set size: the target and its nearest targets
@@ -58,7 +71,20 @@ struct RouteBoundOptions {
   int subset_row_cuts = 128;
   int cuts_per_round = 12;
   static constexpr int kMaxSubsetRowCuts = 128;
+  // True: each cut remembers a route's visits to its triple only within the targets the LP solution
+  // it cut off passes between them (limited memory, Pecin, Pessoa, Poggi and Uchoa 2017): it still
+  // cuts that solution off, and pricing's labels forget its parity elsewhere, which keeps their
+  // dominance strong, but the cut is weaker. False: every target remembers (Jepsen et al.); on
+  // Chao set 4 that bound more in the same time (docs/mip.md).
+  bool limited_memory_cuts = false;
+  // Score bound only: called after every exact pricing round with the rounds so far and the best
+  // bound so far (a run's progress; may be empty).
+  std::function<void(int rounds, double bound)> on_round;
+  // Score bound only: cuts the master holds from the start, before any it separates (they count
+  // towards subset_row_cuts; a triple of distinct local targets, a sorted memory holding it).
+  std::vector<SubsetRow> start_cuts;
 };
+
 
 // A dual point priced on routes: the reduced profit of route r is
 //     Σ_{i∈r} profit_i − length_weight · length(r) − fleet,
@@ -104,9 +130,9 @@ struct ColumnGeneration {
 // bound = Σ π + m·μ is an upper bound on the score of any solution.
 struct ScoreBound : ColumnGeneration {
   double bound = std::numeric_limits<double>::infinity();  // +infinity until a pricing round finished
-  // Subset-row cuts: the triples of local targets in the master, the separation rounds that added
-  // them and the bound before the first (+infinity: none separated).
-  std::vector<std::array<int, 3>> subset_rows;
+  // Subset-row cuts: those in the master, the separation rounds that added them and the bound
+  // before the first (+infinity: none separated).
+  std::vector<SubsetRow> subset_rows;
   int cut_rounds = 0;
   double bound_before_cuts = std::numeric_limits<double>::infinity();
 
@@ -173,6 +199,9 @@ struct BranchingOptions {
   Score step = 1;                   // scores differ by multiples of this
   double relative_margin = 0.0;     // a node is pruned below (incumbent + step)·(1 − margin)
   long long node_limit = 1'000'000;
+  // Called before each node with the nodes priced so far, the tree's bound and the incumbent (the
+  // tree's progress; may be empty).
+  std::function<void(int nodes, double bound, Score incumbent)> on_node;
 };
 
 // Needs `root` from compute_score_bound (its routes and ng-sets); `incumbent` is the start's score.

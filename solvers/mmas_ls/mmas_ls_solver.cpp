@@ -297,13 +297,13 @@ class MmasLsSolver final : public Solver {
       }
       if (context.progress && (since_improvement == 0 || iteration % 20 == 0)) {
         context.progress(Progress{iteration, params_.iterations, best.score(), best.total_distance(),
-                                  static_cast<double>(bound)});
+                                  static_cast<double>(bound), ""});
       }
     }
 
     if (context.progress) {
       context.progress(Progress{iteration, params_.iterations, best.score(), best.total_distance(),
-                                static_cast<double>(bound)});
+                                static_cast<double>(bound), ""});
     }
     result.solution = best.to_solution();
     result.stats.iterations = iteration;

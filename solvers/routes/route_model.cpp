@@ -40,7 +40,7 @@ int RouteModel::add_route(std::vector<int> rows, double score, Distance length,
   column.cost = shape_.target_rows == TargetRows::coverage ? 0.0 : -shape_.score_weight * score;
   if (shape_.length_weight != 0.0) column.cost += shape_.length_weight * length;
   columns_.push_back(std::move(column));
-  if (lp_) add_to_lp(columns_.back());
+  if (lp_) pending_.push_back(num_routes() - 1);
   return num_routes() - 1;
 }
 
@@ -49,12 +49,16 @@ void RouteModel::set_length(int route, Distance length) {
   column.length = length;
   column.cost = shape_.target_rows == TargetRows::coverage ? 0.0 : -shape_.score_weight * column.score;
   if (shape_.length_weight != 0.0) column.cost += shape_.length_weight * length;
-  if (lp_) lp_->setObjCoeff(lp_column(route), column.cost);
+  if (lp_) {
+    add_pending_to_lp();
+    lp_->setObjCoeff(lp_column(route), column.cost);
+  }
 }
 
 void RouteModel::remove_routes(const std::vector<int>& routes) {
   if (routes.empty()) return;
   if (lp_) {
+    add_pending_to_lp();
     std::vector<int> lp_columns;
     for (int route : routes) lp_columns.push_back(lp_column(route));
     lp_->deleteCols(static_cast<int>(lp_columns.size()), lp_columns.data());
@@ -86,10 +90,31 @@ void RouteModel::load_lp() {
     slack.insert(row, row < shape_.targets ? 1.0 : -1.0);
     lp_->addCol(slack, 0.0, COIN_DBL_MAX, shape_.slack_cost);
   }
-  for (const Column& column : columns_) add_to_lp(column);
+  for (int route = 0; route < num_routes(); ++route) pending_.push_back(route);
+  add_pending_to_lp();
 }
 
-void RouteModel::add_to_lp(const Column& column) {
+// Columns reach the LP in batches: OsiClp copies its whole matrix whenever it grows, so adding
+// them one by one made copying the matrix the costliest part of column generation.
+void RouteModel::add_pending_to_lp() {
+  if (pending_.empty()) return;
+  std::vector<CoinPackedVector> entries;
+  entries.reserve(pending_.size());
+  std::vector<const CoinPackedVectorBase*> vectors;
+  std::vector<double> lower(pending_.size(), 0.0);
+  std::vector<double> upper(pending_.size(), COIN_DBL_MAX);
+  std::vector<double> cost;
+  for (const int route : pending_) {
+    const Column& column = columns_[static_cast<std::size_t>(route)];
+    entries.push_back(lp_entries(column));
+    cost.push_back(column.cost);
+  }
+  for (const CoinPackedVector& vector : entries) vectors.push_back(&vector);
+  lp_->addCols(static_cast<int>(vectors.size()), vectors.data(), lower.data(), upper.data(), cost.data());
+  pending_.clear();
+}
+
+CoinPackedVector RouteModel::lp_entries(const Column& column) const {
   CoinPackedVector entries;
   for (std::size_t k = 0; k < column.rows.size();) {
     std::size_t next = k;
@@ -100,12 +125,13 @@ void RouteModel::add_to_lp(const Column& column) {
   entries.insert(shape_.targets, 1.0);
   if (shape_.min_score) entries.insert(shape_.targets + 1, column.score);
   for (const auto& [cut, coefficient] : column.cut_entries) entries.insert(first_cut_row() + cut, coefficient);
-  lp_->addCol(entries, 0.0, COIN_DBL_MAX, column.cost);
+  return entries;
 }
 
 int RouteModel::add_cut_row(const std::vector<double>& coefficients, double upper) {
   if (coefficients.size() != columns_.size()) throw std::invalid_argument("RouteModel: one cut coefficient per route");
   if (!lp_) load_lp();
+  add_pending_to_lp();
   const int cut = num_cut_rows();
   CoinPackedVector row;
   for (std::size_t route = 0; route < columns_.size(); ++route) {
@@ -121,6 +147,7 @@ double RouteModel::cut_dual(int cut) const { return std::max(0.0, -lp_->getRowPr
 
 bool RouteModel::solve_lp(const Deadline& deadline) {
   if (!lp_) load_lp();
+  add_pending_to_lp();
   solve_lp_within(*lp_, deadline, [this] {
     if (lp_solved_once_) {
       lp_->resolve();
@@ -134,6 +161,7 @@ bool RouteModel::solve_lp(const Deadline& deadline) {
 
 void RouteModel::set_target_row_bounds(int row, double lower, double upper) {
   if (!lp_) load_lp();
+  add_pending_to_lp();
   lp_->setRowBounds(row, lower, upper);
   if (covered_row_.empty()) covered_row_.assign(static_cast<std::size_t>(shape_.targets), 0);
   covered_row_[static_cast<std::size_t>(row)] = lower > -COIN_DBL_MAX ? 1 : 0;
@@ -141,11 +169,16 @@ void RouteModel::set_target_row_bounds(int row, double lower, double upper) {
 
 void RouteModel::set_route_usable(int route, bool usable) {
   if (!lp_) load_lp();
+  add_pending_to_lp();
   lp_->setColUpper(lp_column(route), usable ? COIN_DBL_MAX : 0.0);
 }
 
 double RouteModel::lp_cost() const { return lp_->getObjValue(); }
-const double* RouteModel::lp_values() const { return lp_->getColSolution() + lp_column(0); }
+const double* RouteModel::lp_values() const {
+  // The last solution knows no route added since.
+  if (!pending_.empty()) throw std::logic_error("RouteModel: lp_values needs solve_lp after add_route");
+  return lp_->getColSolution() + lp_column(0);
+}
 double RouteModel::slack_value() const {
   double total = 0.0;
   for (int column = 0; column < slack_columns(); ++column) total += lp_->getColSolution()[column];

@@ -24,6 +24,7 @@
 // CbcModel.hpp first: the other CBC headers rely on its declarations.
 #include <CbcModel.hpp>
 
+#include <CoinPackedVector.hpp>
 #include <OsiClpSolverInterface.hpp>
 
 #include "models/types.h"
@@ -139,12 +140,14 @@ class RouteModel {
   int slack_columns() const { return shape_.slack_cost > 0.0 ? shape_.targets + 1 : 0; }
   int lp_column(int route) const { return route + slack_columns(); }
   void load_lp();
-  void add_to_lp(const Column& column);
+  void add_pending_to_lp();
+  CoinPackedVector lp_entries(const Column& column) const;
 
   Shape shape_;
   std::vector<Column> columns_;
   std::optional<OsiClpSolverInterface> lp_;  // built on the first solve_lp
   bool lp_solved_once_ = false;
+  std::vector<int> pending_;  // routes the LP has not got yet (add_pending_to_lp adds them)
   std::vector<char> covered_row_;  // target rows whose lower bound was set (their dual is free)
 };
 

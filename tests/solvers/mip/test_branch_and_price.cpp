@@ -65,7 +65,23 @@ TEST(BranchAndPrice, FindsAndProvesTheOptimumFromAnyStart) {
     with_cuts += root.subset_rows.empty() ? 0 : 1;
     const BranchingOptions branching = branching_for(instance);
     for (const Score start : {Score{0}, std::max<Score>(0, best - branching.step), best}) {
-      const ScoreBranching tree = mip::branch_on_targets(formulation, root, start, branching, options, Deadline());
+      // The tree's progress: one report per node it takes, counting those priced so far, with a
+      // bound never below the optimum nor rising.
+      BranchingOptions reporting = branching;
+      int reports = 0;
+      int priced = 0;
+      double last_bound = root.bound;
+      reporting.on_node = [&](int nodes, double bound, Score incumbent) {
+        EXPECT_GE(nodes, priced) << "trial " << trial;
+        EXPECT_LE(nodes, reports++) << "trial " << trial;
+        priced = nodes;
+        EXPECT_GE(bound + 1e-6, static_cast<double>(best)) << "trial " << trial;
+        EXPECT_LE(bound, last_bound + 1e-9) << "trial " << trial;
+        EXPECT_LE(incumbent, best) << "trial " << trial;
+        last_bound = bound;
+      };
+      const ScoreBranching tree = mip::branch_on_targets(formulation, root, start, reporting, options, Deadline());
+      EXPECT_GE(reports, tree.nodes) << "trial " << trial;
       ++runs;
       EXPECT_FALSE(tree.stopped) << "trial " << trial;
       EXPECT_GE(tree.bound + 1e-6, static_cast<double>(best)) << "trial " << trial << " start " << start;

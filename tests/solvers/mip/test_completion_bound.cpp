@@ -1,7 +1,8 @@
-// The walk bound that route enumeration prunes with, without 2-cycles: never below the best
-// elementary completion a brute force finds (from every node, with every node the path may have
-// come from, at every length left, both ways), never above the plain walk bound, and below it
-// somewhere (else the variant would be pointless).
+// The walk bound that route enumeration prunes with, without 2-cycles, and the one pricing prunes
+// with, over the targets it may visit: never below the best elementary completion a brute force
+// finds (from every node, at every length left, both ways; without 2-cycles with every node the
+// path may have come from), never above the plain walk bound, and below it somewhere (else the
+// variant would be pointless).
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -83,6 +84,46 @@ TEST(WalkBound, WithoutTwoCyclesStillBoundsEveryElementaryCompletion) {
   }
   EXPECT_GE(checked, 1000);
   EXPECT_GE(tighter, 1);
+}
+
+TEST(WalkBound, OverTheVisitableTargetsStillBoundsEveryCompletionThroughThem) {
+  Rng rng(2718);
+  long long checked = 0;
+  long long tighter = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const Instance instance = testing::make_instance(testing::random_spec(rng, 3 + static_cast<int>(rng.below(6))));
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    if (f.num_targets() == 0) continue;
+    std::vector<double> profit(static_cast<std::size_t>(f.end_node() + 1), 0.0);
+    std::vector<char> visitable(static_cast<std::size_t>(f.end_node() + 1), 0);
+    std::uint64_t barred = 0;  // the targets a path may not visit, as if visited already
+    for (int t = 1; t <= f.num_targets(); ++t) {
+      profit[static_cast<std::size_t>(t)] = 4.0 * rng.uniform() - 1.0;
+      visitable[static_cast<std::size_t>(t)] = rng.below(3) != 0 ? 1 : 0;
+      if (!visitable[static_cast<std::size_t>(t)]) barred |= std::uint64_t{1} << t;
+    }
+    for (const mip::PathSide side : {mip::PathSide::from_start, mip::PathSide::to_end}) {
+      const mip::PathDirection direction(f, side);
+      const mip::WalkBound plain(f, profit, side);
+      const mip::WalkBound over_visitable(f, profit, side, 2048, nullptr, false, &visitable);
+      for (int node = 0; node <= f.end_node(); ++node) {
+        const bool barred_node = f.is_target(node) && !visitable[static_cast<std::size_t>(node)];
+        if (node == direction.other_depot || barred_node) continue;
+        for (int draw = 0; draw < 8; ++draw) {
+          const Distance left = f.range_limit * rng.uniform();
+          const double exact =
+              best_elementary_completion(f, direction, profit, node, left, barred | (std::uint64_t{1} << node));
+          const double bound = over_visitable(node, left);
+          ASSERT_GE(bound, exact - 1e-9) << "trial " << trial << " node " << node;
+          ASSERT_LE(bound, plain(node, left) + 1e-9) << "trial " << trial << " node " << node;
+          tighter += bound < plain(node, left) - 1e-9 ? 1 : 0;
+          ++checked;
+        }
+      }
+    }
+  }
+  EXPECT_GE(checked, 500);
+  EXPECT_GE(tighter, 10);
 }
 
 }  // namespace

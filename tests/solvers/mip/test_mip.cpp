@@ -273,6 +273,38 @@ TEST(Mip, ReportsDetails) {
   EXPECT_EQ(with_routes.stats.bound, result.stats.bound);
 }
 
+TEST(Mip, ReportsTheRouteBoundsRoundsAndBoundAsProgress) {
+  // The route bound reports after every exact pricing round, named, with rising round counts and a
+  // bound never below the optimum (branch-and-price's reports: test_branch_and_price).
+  MipParams params;
+  params.orienteering_model = false;
+  Rng rng(2024);
+  int reported = 0;
+  for (int trial = 0; trial < 12; ++trial) {
+    const Instance instance = make_instance(random_spec(rng, 8 + static_cast<int>(rng.below(5))));
+    std::vector<Progress> seen;
+    SolveContext context;
+    context.progress = [&](const Progress& progress) { seen.push_back(progress); };
+    const SolveResult result = make_mip_solver(params, mip_warm_start(params))->solve(instance, context);
+    ASSERT_TRUE(result.stats.optimal) << "trial " << trial;
+    const Score optimum = objective(instance, result.solution).score;
+    long long last_round = 0;
+    for (const Progress& progress : seen) {
+      if (progress.stage != "route bound") continue;
+      EXPECT_GT(progress.iteration, last_round) << "trial " << trial;
+      last_round = progress.iteration;
+      ASSERT_TRUE(progress.bound.has_value()) << "trial " << trial;
+      EXPECT_GE(*progress.bound + 1e-6, static_cast<double>(optimum)) << "trial " << trial;
+      EXPECT_LE(progress.best_score, optimum) << "trial " << trial;
+    }
+    const nlohmann::json& details = result.stats.details;
+    const int rounds = details.contains("route_bound") ? details.at("route_bound").value("rounds", 0) : 0;
+    EXPECT_EQ(last_round, rounds) << "trial " << trial;
+    reported += last_round > 0 ? 1 : 0;
+  }
+  EXPECT_GE(reported, 8);
+}
+
 TEST(Mip, EnumerationStarvedOfPartialPathsGivesUpAndBranchAndCutStillProves) {
   // With room for one partial path, every enumeration that runs gives up ("labels") and claims
   // nothing; the run is still proven optimal, in both phases, by branch-and-cut.

@@ -358,41 +358,99 @@ TEST(RouteBound, SmoothedDualsConvergeToTheSameBoundAndBoundWhereverTheyStop) {
   EXPECT_GE(smoothed, 30) << "smoothing was hardly exercised";
 }
 
-// The LP over every elementary route of the instance (brute force) with the given subset-row cuts:
-// what converged column generation over ng-routes with those cuts must reach when its solution is
-// elementary.
+// A subset-row cut's coefficient for a route, straight from its definition: ⌊visits of the
+// triple / 2⌋ summed over the route's stretches of consecutive targets within the cut's memory.
+int coefficient_by_stretches(const mip::SubsetRow& cut, const std::vector<int>& route) {
+  const auto in = [](const auto& set, int t) { return std::find(set.begin(), set.end(), t) != set.end(); };
+  int total = 0;
+  int visits = 0;  // of the triple in the current stretch
+  for (const int t : route) {
+    if (!in(cut.memory, t) && !in(cut.triple, t)) {
+      total += visits / 2;
+      visits = 0;
+    } else if (in(cut.triple, t)) {
+      ++visits;
+    }
+  }
+  return total + visits / 2;
+}
+
+// The LP over every elementary route of the instance (brute force, every order of every target set
+// that fits the range) with the given subset-row cuts: what converged column generation over
+// ng-routes with those cuts must reach when its solution is elementary. With limited memory two
+// orders of one set may differ in their coefficients, so each distinct one is a column.
 double elementary_lp_with_cuts(const Instance& instance, const mip::TopFormulation& f,
-                               const std::vector<std::array<int, 3>>& cuts) {
-  mip::RoutePrices zero;
-  zero.profit.assign(static_cast<std::size_t>(f.end_node() + 1), 0.0);
-  const std::map<WordSet, Distance> routes = brute_force_routes(instance, f, zero, -1.0);
+                               const std::vector<mip::SubsetRow>& cuts) {
+  const auto d = [&](int a, int b) {
+    return instance.distance(f.node_of[static_cast<std::size_t>(a)], f.node_of[static_cast<std::size_t>(b)]);
+  };
+  std::map<std::pair<std::vector<int>, std::vector<int>>, Distance> columns;  // (set, coefficients)
+  const int targets = f.num_targets();
+  // Depth first over elementary paths from the start; lengths only grow, so a path longer than
+  // the range ends the branch.
+  std::vector<int> path;
+  std::vector<char> on_path(static_cast<std::size_t>(targets + 1), 0);
+  const auto extend = [&](const auto& self, Distance length) -> void {
+    if (!path.empty()) {
+      const Distance closed = length + d(path.back(), f.end_node());
+      if (closed <= f.range_limit) {
+        std::vector<int> set = path;
+        std::sort(set.begin(), set.end());
+        std::vector<int> coefficients;
+        for (const mip::SubsetRow& cut : cuts) coefficients.push_back(coefficient_by_stretches(cut, path));
+        columns.try_emplace({set, coefficients}, closed);
+      }
+    }
+    for (int t = 1; t <= targets; ++t) {
+      if (on_path[static_cast<std::size_t>(t)]) continue;
+      const Distance longer = length + d(path.empty() ? 0 : path.back(), t);
+      if (longer > f.range_limit) continue;
+      on_path[static_cast<std::size_t>(t)] = 1;
+      path.push_back(t);
+      self(self, longer);
+      path.pop_back();
+      on_path[static_cast<std::size_t>(t)] = 0;
+    }
+  };
+  extend(extend, 0.0);
   RouteModel::Shape shape;
-  shape.targets = f.num_targets();
+  shape.targets = targets;
   shape.fleet = f.uavs;
   RouteModel model(shape);
-  std::vector<std::vector<int>> members;
-  for (const auto& [set, length] : routes) {
+  for (const auto& [key, length] : columns) {
     std::vector<int> rows;
     double score = 0.0;
-    for (int t = 1; t <= f.num_targets(); ++t) {
-      if (((set[static_cast<std::size_t>((t - 1) / 64)] >> ((t - 1) % 64)) & 1U) == 0) continue;
+    for (const int t : key.first) {
       rows.push_back(t - 1);
       score += static_cast<double>(f.score[static_cast<std::size_t>(t)]);
     }
-    members.push_back(rows);
     model.add_route(std::move(rows), score, length);
   }
-  for (const auto& triple : cuts) {
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
     std::vector<double> coefficients;
-    for (const auto& rows : members) {
-      int inside = 0;
-      for (const int t : triple) inside += std::count(rows.begin(), rows.end(), t - 1) > 0 ? 1 : 0;
-      coefficients.push_back(static_cast<double>(inside / 2));
-    }
+    for (const auto& [key, length] : columns) coefficients.push_back(static_cast<double>(key.second[k]));
     model.add_cut_row(coefficients, 1.0);
   }
   EXPECT_TRUE(model.solve_lp(Deadline()));
   return -model.lp_cost();
+}
+
+TEST(SubsetRowCut, CoefficientCountsPairsWithinTheMemoryOnly) {
+  // Triple {1, 2, 3}; the memory also holds 4, not 5.
+  const mip::SubsetRow cut{{1, 2, 3}, {1, 2, 3, 4}};
+  for (const std::vector<int>& route : std::vector<std::vector<int>>{
+           {}, {1}, {1, 2}, {1, 4, 2}, {1, 5, 2}, {5, 1, 2, 5}, {1, 2, 3}, {1, 5, 2, 3}, {1, 4, 2, 5, 3},
+           {2, 4, 4, 3, 5, 1}, {1, 2, 5, 1, 2}, {4, 1, 5, 5, 2, 4}, {3, 1, 2, 1}}) {
+    EXPECT_EQ(mip::subset_row_coefficient(cut, route), coefficient_by_stretches(cut, route));
+  }
+  EXPECT_EQ(mip::subset_row_coefficient(cut, {1, 5, 2}), 0);
+  EXPECT_EQ(mip::subset_row_coefficient(cut, {1, 4, 2}), 1);
+  EXPECT_EQ(mip::subset_row_coefficient(cut, {1, 5, 2, 3}), 1);
+  EXPECT_EQ(mip::subset_row_coefficient(cut, {1, 2, 5, 1, 2}), 2);
+  // With every target in memory it is ⌊|r ∩ S| / 2⌋.
+  const mip::SubsetRow full{{1, 2, 3}, {1, 2, 3, 4, 5}};
+  EXPECT_EQ(mip::subset_row_coefficient(full, {1, 5, 2, 5, 3}), 1);
+  EXPECT_EQ(mip::subset_row_coefficient(full, {1, 5, 2, 3, 5, 1}), 2);
 }
 
 TEST(RouteBound, SubsetRowCutsTightenTheBoundAndPricingSeesThem) {
@@ -403,6 +461,8 @@ TEST(RouteBound, SubsetRowCutsTightenTheBoundAndPricingSeesThem) {
   int cut = 0;
   int tighter = 0;
   int compared = 0;
+  int compared_forgetting = 0;  // ... where a cut's memory misses some target
+  int repeated = 0;             // triples separated again with more memory
   for (int trial = 0; trial < 150; ++trial) {
     const int size = 8 + static_cast<int>(rng.below(3));
     const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
@@ -415,6 +475,7 @@ TEST(RouteBound, SubsetRowCutsTightenTheBoundAndPricingSeesThem) {
     with_cuts.heuristic_labels_per_node = trial % 3 == 0 ? 0 : 8;
     with_cuts.bidirectional = trial % 5 != 0;
     with_cuts.dual_smoothing = trial % 4 == 1 ? 0.0 : 0.5;
+    with_cuts.limited_memory_cuts = trial % 2 == 1 || trial % 3 == 0;
     RouteBoundOptions plain = with_cuts;  // the same run up to the first cut
     plain.subset_row_cuts = 0;
     const ScoreBound without = bound_of(instance, plain);
@@ -432,14 +493,92 @@ TEST(RouteBound, SubsetRowCutsTightenTheBoundAndPricingSeesThem) {
     ++cut;
     tighter += bound.bound < without.bound - 1e-3 ? 1 : 0;
     EXPECT_NEAR(bound.bound_before_cuts, without.bound, 1e-6) << "trial " << trial;
+    // A memory holds its triple, and without limits every target.
+    bool forgets = false;
+    for (const mip::SubsetRow& row : bound.subset_rows) {
+      EXPECT_TRUE(std::is_sorted(row.memory.begin(), row.memory.end())) << "trial " << trial;
+      for (const int t : row.triple) {
+        EXPECT_TRUE(std::binary_search(row.memory.begin(), row.memory.end(), t)) << "trial " << trial;
+      }
+      if (!with_cuts.limited_memory_cuts) {
+        EXPECT_EQ(static_cast<int>(row.memory.size()), f.num_targets()) << "trial " << trial;
+      }
+      forgets = forgets || static_cast<int>(row.memory.size()) < f.num_targets();
+    }
+    // A triple comes back only with more memory than it had.
+    for (std::size_t a = 0; a < bound.subset_rows.size(); ++a) {
+      for (std::size_t b = a + 1; b < bound.subset_rows.size(); ++b) {
+        const mip::SubsetRow& earlier = bound.subset_rows[a];
+        const mip::SubsetRow& later = bound.subset_rows[b];
+        if (earlier.triple != later.triple) continue;
+        ++repeated;
+        EXPECT_GT(later.memory.size(), earlier.memory.size()) << "trial " << trial;
+        EXPECT_TRUE(std::includes(later.memory.begin(), later.memory.end(), earlier.memory.begin(),
+                                  earlier.memory.end()))
+            << "trial " << trial;
+      }
+    }
     if (!bound.elementary) continue;
     EXPECT_NEAR(bound.lp_value, elementary_lp_with_cuts(instance, f, bound.subset_rows), 1e-6) << "trial " << trial;
     ++compared;
+    compared_forgetting += forgets ? 1 : 0;
   }
   EXPECT_GE(cut, 10) << "cuts were hardly separated";
   // On instances this small a cut seldom moves the LP value (another vertex has it too).
   EXPECT_GE(tighter, 1);
   EXPECT_GE(compared, 10);
+  EXPECT_GE(compared_forgetting, 3) << "limited memories were hardly compared";
+  EXPECT_GE(repeated, 1) << "no memory grew";
+}
+
+TEST(RouteBound, CutsWithAnyMemoryArePricedAsTheMasterCountsThem) {
+  // The triples a run separates, restarted as start cuts with random memories: converged over
+  // elementary routes, the LP must be the brute-force LP with exactly those memories. Pricing that
+  // forgets a parity where the memory keeps it, or keeps it where the memory forgets it, charges
+  // routes what their columns do not pay and stops at another value.
+  Rng rng(1717);
+  int compared = 0;
+  int memory_mattered = 0;  // the random memories gave another LP value than full ones
+  for (int trial = 0; trial < 200; ++trial) {
+    const int size = 9 + static_cast<int>(rng.below(4));
+    const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
+    const mip::TopFormulation f = mip::build_formulation(instance);
+    RouteBoundOptions separating;
+    separating.limited_memory_cuts = false;
+    const ScoreBound first = bound_of(instance, separating);
+    if (first.subset_rows.empty()) continue;
+    std::vector<double> values;
+    for (const bool random_memory : {false, true}) {
+      RouteBoundOptions options;
+      options.heuristic_labels_per_node = trial % 3 == 0 ? 0 : 8;
+      options.bidirectional = trial % 4 != 0;
+      options.start_cuts = first.subset_rows;
+      options.subset_row_cuts = static_cast<int>(options.start_cuts.size());  // no more
+      if (random_memory) {
+        for (mip::SubsetRow& cut : options.start_cuts) {
+          cut.memory.clear();
+          for (int t = 1; t <= f.num_targets(); ++t) {
+            const bool in_triple = std::find(cut.triple.begin(), cut.triple.end(), t) != cut.triple.end();
+            if (in_triple || rng.below(4) == 0) cut.memory.push_back(t);
+          }
+        }
+      }
+      const ScoreBound run = bound_of(instance, options);
+      ASSERT_TRUE(run.converged) << "trial " << trial;
+      EXPECT_EQ(run.cut_rounds, 0) << "trial " << trial;
+      EXPECT_GE(run.bound + 1e-6, static_cast<double>(optimum(instance))) << "trial " << trial;
+      EXPECT_GE(run.bound + 1e-6, run.lp_value) << "trial " << trial;
+      EXPECT_LE(run.bound, run.lp_value + instance.uavs() * 1e-7 + 1e-6) << "trial " << trial;
+      if (!run.elementary) break;
+      EXPECT_NEAR(run.lp_value, elementary_lp_with_cuts(instance, f, options.start_cuts), 1e-6)
+          << "trial " << trial << (random_memory ? " random memories" : " full memories");
+      values.push_back(run.lp_value);
+      ++compared;
+    }
+    if (values.size() == 2 && values[1] > values[0] + 1e-6) ++memory_mattered;
+  }
+  EXPECT_GE(compared, 20);
+  EXPECT_GE(memory_mattered, 3) << "the memories hardly changed the LP";
 }
 
 TEST(DistanceBound, NeverAboveTheShortestOptimalSolutionAndItsEnumerationFindsIt) {

@@ -134,7 +134,8 @@ TEST(Parameters, FromJsonRefusesMissingUnknownAndMistypedKeys) {
 // The JSON blocks written into result files before the parameters were declared once (uavcover
 // solve --json at the defaults, before this change): same keys, same values, same types (plus the
 // parameters added since: mip orienteering_model, fleet_edge_bound, enumeration_labels,
-// branch_and_price, dual_smoothing and subset_row_cuts, mmas-ls elite_size and elite_distance).
+// branch_and_price, dual_smoothing, subset_row_cuts and limited_memory_cuts, mmas-ls elite_size and
+// elite_distance).
 TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
   const SolverOptions defaults;
   EXPECT_EQ(defaults.nn.to_json().dump(), R"({"rule":"nearest-reachable"})");
@@ -151,7 +152,7 @@ TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
   EXPECT_EQ(defaults.mip.to_json().dump(),
             R"({"branch_and_price":true,"cbc_cuts":false,"connectivity_cuts":true,"distance_phase":true,)"
             R"("dual_smoothing":0.5,"enumeration_labels":3000000,)"
-            R"("fleet_edge_bound":false,"incompatibility_cuts":true,)"
+            R"("fleet_edge_bound":false,"incompatibility_cuts":true,"limited_memory_cuts":false,)"
             R"("log":false,"orienteering_model":true,"route_bound":true,"route_bound_share":0.5,)"
             R"("route_enumeration":true,"subset_row_cuts":128,"warm_start":true,"warm_start_iterations":100,)"
             R"("warm_start_solver":"mmas-ls"})");
