@@ -252,6 +252,39 @@ class ImprovingRoutes {
   double best_ = -kInfinity;
 };
 
+// The undominated labels at one node, field by field. The dominance scans over them are the hot
+// loop of the whole bound: they read every label's length and profit, and the memories only of
+// the few that pass, so those two are packed apart (a scan then reads 16 bytes per label, not 48).
+struct LiveLabels {
+  struct Key {
+    Distance length;
+    double profit;
+  };
+  std::vector<Key> keys;
+  std::vector<Memory> memory;
+  std::vector<CutMemory> cuts;
+  std::vector<int> index;  // into the labelling's labels
+
+  std::size_t size() const { return keys.size(); }
+  void add(Key key, Memory ng_memory, const CutMemory& cut_memory, int label) {
+    keys.push_back(key);
+    memory.push_back(ng_memory);
+    cuts.push_back(cut_memory);
+    index.push_back(label);
+  }
+  // Removes the k-th, the last taking its place (the order does not matter).
+  void remove(std::size_t k) {
+    keys[k] = keys.back();
+    keys.pop_back();
+    memory[k] = memory.back();
+    memory.pop_back();
+    cuts[k] = cuts.back();
+    cuts.pop_back();
+    index[k] = index.back();
+    index.pop_back();
+  }
+};
+
 // The labels of a labelling over ng-paths from one depot: forward from the start (a label's node
 // is its last target) or backward from the end (its first target; `memory` then remembers the
 // targets visited after it).
@@ -288,16 +321,7 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
 
   Labelling result;
   std::vector<Label>& labels = result.labels;
-  // The undominated labels at each node, with the fields dominance compares stored inline: the
-  // scans over them are the hot loop of the whole bound.
-  struct Live {
-    Distance length;
-    double profit;
-    Memory memory;
-    CutMemory cuts;
-    int index;
-  };
-  std::vector<std::vector<Live>> live(static_cast<std::size_t>(end + 1));
+  std::vector<LiveLabels> live(static_cast<std::size_t>(end + 1));
   using Entry = std::pair<Distance, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue;
   labels.push_back(Label{direction.depot, -1, 0.0, 0.0, 0, CutMemory{}});
@@ -343,21 +367,21 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       auto& here = live[static_cast<std::size_t>(next)];
       // A cut parity one label has odd and the other even may cost the first its σ once more.
       bool dominated = false;
-      for (const Live& o : here) {
-        if (o.length <= length && o.profit >= collected && (o.memory & ~memory) == 0 &&
-            o.profit - cuts.charge(o.cuts.only_here(cut_memory)) >= collected) {
+      for (std::size_t k = 0; k < here.size(); ++k) {
+        const LiveLabels::Key& o = here.keys[k];
+        if (o.length <= length && o.profit >= collected && (here.memory[k] & ~memory) == 0 &&
+            o.profit - cuts.charge(here.cuts[k].only_here(cut_memory)) >= collected) {
           dominated = true;
           break;
         }
       }
       if (dominated) continue;
       for (std::size_t k = 0; k < here.size();) {
-        const Live& o = here[k];
-        if (length <= o.length && collected >= o.profit && (memory & ~o.memory) == 0 &&
-            collected - cuts.charge(cut_memory.only_here(o.cuts)) >= o.profit) {
-          result.dead[static_cast<std::size_t>(o.index)] = 1;
-          here[k] = here.back();
-          here.pop_back();
+        const LiveLabels::Key& o = here.keys[k];
+        if (length <= o.length && collected >= o.profit && (memory & ~here.memory[k]) == 0 &&
+            collected - cuts.charge(cut_memory.only_here(here.cuts[k])) >= o.profit) {
+          result.dead[static_cast<std::size_t>(here.index[k])] = 1;
+          here.remove(k);
         } else {
           ++k;
         }
@@ -365,17 +389,19 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       if (labels_per_node > 0 && static_cast<int>(here.size()) >= labels_per_node) {
         result.truncated = true;
         // The poorest by what it collected net of its length (the length weighs in phase 2).
-        const auto net = [&](const Live& x) { return x.profit - length_weight * x.length; };
-        const auto poorest = std::min_element(here.begin(), here.end(), [&](const Live& x, const Live& y) { return net(x) < net(y); });
-        if (net(*poorest) >= collected - length_weight * length) continue;
-        result.dead[static_cast<std::size_t>(poorest->index)] = 1;
-        *poorest = here.back();
-        here.pop_back();
+        const auto net = [&](const LiveLabels::Key& x) { return x.profit - length_weight * x.length; };
+        const auto poorest = static_cast<std::size_t>(
+            std::min_element(here.keys.begin(), here.keys.end(),
+                             [&](const LiveLabels::Key& x, const LiveLabels::Key& y) { return net(x) < net(y); }) -
+            here.keys.begin());
+        if (net(here.keys[poorest]) >= collected - length_weight * length) continue;
+        result.dead[static_cast<std::size_t>(here.index[poorest])] = 1;
+        here.remove(poorest);
       }
       const int added = static_cast<int>(labels.size());
       labels.push_back(Label{next, index, length, collected, memory, cut_memory});
       result.dead.push_back(0);
-      here.push_back(Live{length, collected, memory, cut_memory, added});
+      here.add({length, collected}, memory, cut_memory, added);
       queue.emplace(length, added);
       if (added % kLabelsPerCheck == 0 && deadline.expired()) {
         result.stopped = true;
