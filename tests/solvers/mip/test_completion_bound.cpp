@@ -42,17 +42,30 @@ double best_elementary_completion(const mip::TopFormulation& f, const mip::PathD
   return best;
 }
 
+// A tiny instance's formulation and reduced profits of both signs, as pricing and enumeration see
+// them (0 at the depots).
+struct Drawn {
+  mip::TopFormulation f;
+  std::vector<double> profit;
+};
+Drawn draw(Rng& rng, int max_extra_targets) {
+  const Instance instance =
+      testing::make_instance(testing::random_spec(rng, 3 + static_cast<int>(rng.below(max_extra_targets))));
+  Drawn drawn{mip::build_formulation(instance), {}};
+  drawn.profit.assign(static_cast<std::size_t>(drawn.f.end_node() + 1), 0.0);
+  for (int t = 1; t <= drawn.f.num_targets(); ++t) {
+    drawn.profit[static_cast<std::size_t>(t)] = 4.0 * rng.uniform() - 1.0;
+  }
+  return drawn;
+}
+
 TEST(WalkBound, WithoutTwoCyclesStillBoundsEveryElementaryCompletion) {
   Rng rng(314);
   long long checked = 0;
   long long tighter = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    const Instance instance = testing::make_instance(testing::random_spec(rng, 3 + static_cast<int>(rng.below(5))));
-    const mip::TopFormulation f = mip::build_formulation(instance);
+    const auto [f, profit] = draw(rng, 5);
     if (f.num_targets() == 0) continue;
-    // Reduced profits of both signs, as pricing and enumeration see them.
-    std::vector<double> profit(static_cast<std::size_t>(f.end_node() + 1), 0.0);
-    for (int t = 1; t <= f.num_targets(); ++t) profit[static_cast<std::size_t>(t)] = 4.0 * rng.uniform() - 1.0;
     for (const mip::PathSide side : {mip::PathSide::from_start, mip::PathSide::to_end}) {
       const mip::PathDirection direction(f, side);
       const mip::WalkBound plain(f, profit, side);
@@ -91,14 +104,11 @@ TEST(WalkBound, OverTheVisitableTargetsStillBoundsEveryCompletionThroughThem) {
   long long checked = 0;
   long long tighter = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    const Instance instance = testing::make_instance(testing::random_spec(rng, 3 + static_cast<int>(rng.below(6))));
-    const mip::TopFormulation f = mip::build_formulation(instance);
+    const auto [f, profit] = draw(rng, 6);
     if (f.num_targets() == 0) continue;
-    std::vector<double> profit(static_cast<std::size_t>(f.end_node() + 1), 0.0);
     std::vector<char> visitable(static_cast<std::size_t>(f.end_node() + 1), 0);
     std::uint64_t barred = 0;  // the targets a path may not visit, as if visited already
     for (int t = 1; t <= f.num_targets(); ++t) {
-      profit[static_cast<std::size_t>(t)] = 4.0 * rng.uniform() - 1.0;
       visitable[static_cast<std::size_t>(t)] = rng.below(3) != 0 ? 1 : 0;
       if (!visitable[static_cast<std::size_t>(t)]) barred |= std::uint64_t{1} << t;
     }
