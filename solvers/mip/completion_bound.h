@@ -135,10 +135,10 @@ class WalkBound {
     // target): only then can a bucket's values depend on each other and need more than one pass.
     std::vector<std::vector<int>> arcs_on(static_cast<std::size_t>(nodes_));
     bool same_bucket_steps = false;
+    const auto barred = [&](int u) {
+      return visitable != nullptr && f.is_target(u) && !(*visitable)[static_cast<std::size_t>(u)];
+    };
     for (int v = 0; v < nodes_; ++v) {
-      const auto barred = [&](int u) {
-        return visitable != nullptr && f.is_target(u) && !(*visitable)[static_cast<std::size_t>(u)];
-      };
       if (v == goal || barred(v)) continue;
       for (int a : direction.arcs_on[static_cast<std::size_t>(v)]) {
         const int next = direction.next(f.arcs[static_cast<std::size_t>(a)]);

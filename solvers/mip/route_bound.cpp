@@ -616,7 +616,8 @@ class Master {
   // length is priced, a shorter ordering of a set it has replaces that column's route and cost.
   bool add(const std::vector<int>& route) {
     if (route.empty()) return false;
-    const std::vector<int> key = column_key(route);
+    const std::vector<int> coefficients = cut_coefficients(route);
+    const std::vector<int> key = column_key(route, coefficients);
     const auto [known, inserted] = column_of_.try_emplace(key, static_cast<int>(routes_.size()));
     if (!inserted) {
       auto& existing = routes_[static_cast<std::size_t>(known->second)];
@@ -642,9 +643,8 @@ class Master {
     std::sort(rows.begin(), rows.end());
     const Distance length = Policy::kLengthWeight == 0.0 ? 0.0 : route_length(route);
     std::vector<std::pair<int, double>> cut_entries;
-    for (std::size_t k = 0; k < cuts_.size(); ++k) {
-      const int coefficient = subset_row_coefficient(cuts_[k], route);
-      if (coefficient > 0) cut_entries.emplace_back(static_cast<int>(k), static_cast<double>(coefficient));
+    for (std::size_t k = 0; k < coefficients.size(); ++k) {
+      if (coefficients[k] > 0) cut_entries.emplace_back(static_cast<int>(k), static_cast<double>(coefficients[k]));
     }
     const int column = model_.add_route(std::move(rows), score, length, std::move(cut_entries));
     routes_.push_back(route);
@@ -662,7 +662,7 @@ class Master {
     for (const auto& route : routes_) coefficients.push_back(static_cast<double>(subset_row_coefficient(cut, route)));
     model_.add_cut_row(coefficients, 1.0);
     cuts_.push_back(cut);
-    rebuild_column_keys();  // the keys hold every cut's coefficient
+    if (order_matters(cut)) rebuild_column_keys();  // the keys hold its coefficient
   }
   const std::vector<SubsetRow>& cuts() const { return cuts_; }
   double cut_dual(int cut) const { return model_.cut_dual(cut); }
@@ -724,20 +724,36 @@ class Master {
   }
 
  private:
-  // A column's targets (a multiset) and, with cuts, its coefficient in each: with limited memory
-  // two orders of the same targets may differ in the cuts, and the one that pays less must not be
-  // turned away as known.
-  std::vector<int> column_key(const std::vector<int>& route) const {
+  // The route's coefficient in each cut, in the order of the cuts.
+  std::vector<int> cut_coefficients(const std::vector<int>& route) const {
+    std::vector<int> coefficients;
+    coefficients.reserve(cuts_.size());
+    for (const SubsetRow& cut : cuts_) coefficients.push_back(subset_row_coefficient(cut, route));
+    return coefficients;
+  }
+  // A cut whose memory misses a target may charge two orders of the same targets differently.
+  bool order_matters(const SubsetRow& cut) const { return static_cast<int>(cut.memory.size()) < f_.num_targets(); }
+  // A column's targets (a multiset) and its coefficients in the cuts where the order matters: the
+  // order that pays less must not be turned away as known. Elsewhere the multiset decides them.
+  std::vector<int> column_key(const std::vector<int>& route, const std::vector<int>& coefficients) const {
     std::vector<int> key = route;
     std::sort(key.begin(), key.end());
-    if (cuts_.empty()) return key;
-    key.push_back(-1);
-    for (const SubsetRow& cut : cuts_) key.push_back(subset_row_coefficient(cut, route));
+    for (std::size_t k = 0; k < cuts_.size(); ++k) {
+      if (!order_matters(cuts_[k])) continue;
+      key.push_back(-1 - static_cast<int>(k));  // never a target: keeps the parts apart
+      key.push_back(coefficients[k]);
+    }
     return key;
   }
   void rebuild_column_keys() {
+    // Without a cut whose order matters the keys are the multisets: no coefficient is needed.
+    const bool ordered =
+        std::any_of(cuts_.begin(), cuts_.end(), [&](const SubsetRow& cut) { return order_matters(cut); });
     column_of_.clear();
-    for (std::size_t c = 0; c < routes_.size(); ++c) column_of_.emplace(column_key(routes_[c]), static_cast<int>(c));
+    for (std::size_t c = 0; c < routes_.size(); ++c) {
+      const std::vector<int> coefficients = ordered ? cut_coefficients(routes_[c]) : std::vector<int>{};
+      column_of_.emplace(column_key(routes_[c], coefficients), static_cast<int>(c));
+    }
   }
   static RouteModel::Shape with_slack(RouteModel::Shape shape, double slack_cost) {
     shape.slack_cost = slack_cost;

@@ -2,6 +2,7 @@
 // the LP value (strong duality), and are the expected ones where they are unique; exact packing
 // meets its goal (most score, least distance at a score, coverage), says when nothing meets the
 // rows, and keeps CBC's start solution when the deadline leaves no search.
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -117,6 +118,20 @@ TEST(RouteModel, ColumnsAddedAfterASolveEnterTheNextOne) {
   EXPECT_EQ(model.num_routes(), 2);
   ASSERT_TRUE(model.solve_lp(Deadline()));
   EXPECT_NEAR(-model.lp_cost(), 3.0, 1e-9);
+  // Columns added together reach the LP together (E, score 4, then F, score 1): before the next
+  // solve the last solution is not read as theirs, and one can be dropped or held at 0 first.
+  model.add_route({0}, 4.0, 5.0);
+  model.add_route({1}, 1.0, 4.0);
+  EXPECT_THROW(model.lp_values(), std::logic_error);
+  model.remove_routes({3});
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 4.0, 1e-9);
+  EXPECT_NEAR(model.lp_values()[2], 1.0, 1e-9);
+  model.add_route({0, 1}, 6.0, 9.0);
+  model.set_route_usable(3, false);
+  ASSERT_TRUE(model.solve_lp(Deadline()));
+  EXPECT_NEAR(-model.lp_cost(), 4.0, 1e-9);
+  EXPECT_NEAR(model.lp_values()[3], 0.0, 1e-9);
 }
 
 TEST(RouteModel, BranchingRowsAndUnusableRoutesKeepTheLpFeasibleThroughItsSlack) {
