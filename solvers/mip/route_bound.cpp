@@ -252,9 +252,11 @@ class ImprovingRoutes {
   double best_ = -kInfinity;
 };
 
-// The undominated labels at one node, field by field. The dominance scans over them are the hot
-// loop of the whole bound: they read every label's length and profit, and the memories only of
-// the few that pass, so those two are packed apart (a scan then reads 16 bytes per label, not 48).
+// The undominated labels at one node, field by field and by decreasing profit. The dominance
+// scans over them are the hot loop of the whole bound. A label that may dominate a new one
+// collected no less, one the new label may dominate no more: kept in profit order, each scan reads
+// only its side of the new label's profit. The scans read every length and profit, and the
+// memories only of the few that pass, so those two are packed apart (16 bytes per label, not 48).
 struct LiveLabels {
   struct Key {
     Distance length;
@@ -266,22 +268,43 @@ struct LiveLabels {
   std::vector<int> index;  // into the labelling's labels
 
   std::size_t size() const { return keys.size(); }
-  void add(Key key, Memory ng_memory, const CutMemory& cut_memory, int label) {
-    keys.push_back(key);
-    memory.push_back(ng_memory);
-    cuts.push_back(cut_memory);
-    index.push_back(label);
+  // The labels [0, k) collected at least `profit`, the rest less.
+  std::size_t first_below(double profit) const {
+    return static_cast<std::size_t>(
+        std::partition_point(keys.begin(), keys.end(), [&](const Key& key) { return key.profit >= profit; }) -
+        keys.begin());
   }
-  // Removes the k-th, the last taking its place (the order does not matter).
-  void remove(std::size_t k) {
-    keys[k] = keys.back();
-    keys.pop_back();
-    memory[k] = memory.back();
-    memory.pop_back();
-    cuts[k] = cuts.back();
-    cuts.pop_back();
-    index[k] = index.back();
-    index.pop_back();
+  // The labels [k, size) collected at most `profit`.
+  std::size_t first_at_most(double profit) const {
+    return static_cast<std::size_t>(
+        std::partition_point(keys.begin(), keys.end(), [&](const Key& key) { return key.profit > profit; }) -
+        keys.begin());
+  }
+  void insert(Key key, Memory ng_memory, const CutMemory& cut_memory, int label) {
+    const auto at = static_cast<std::ptrdiff_t>(first_below(key.profit));
+    keys.insert(keys.begin() + at, key);
+    memory.insert(memory.begin() + at, ng_memory);
+    cuts.insert(cuts.begin() + at, cut_memory);
+    index.insert(index.begin() + at, label);
+  }
+  // Keeps, from position `from` on, the labels `drop(k)` is false for, in their order.
+  template <class Drop>
+  void remove_if_from(std::size_t from, Drop drop) {
+    std::size_t kept = from;
+    for (std::size_t k = from; k < keys.size(); ++k) {
+      if (drop(k)) continue;
+      if (kept != k) {
+        keys[kept] = keys[k];
+        memory[kept] = memory[k];
+        cuts[kept] = cuts[k];
+        index[kept] = index[k];
+      }
+      ++kept;
+    }
+    keys.resize(kept);
+    memory.resize(kept);
+    cuts.resize(kept);
+    index.resize(kept);
   }
 };
 
@@ -367,41 +390,41 @@ Labelling grow_labels(const TopFormulation& f, const Neighbourhoods& ng, const s
       auto& here = live[static_cast<std::size_t>(next)];
       // A cut parity one label has odd and the other even may cost the first its σ once more.
       bool dominated = false;
-      for (std::size_t k = 0; k < here.size(); ++k) {
+      for (std::size_t k = 0, richer = here.first_below(collected); k < richer; ++k) {
         const LiveLabels::Key& o = here.keys[k];
-        if (o.length <= length && o.profit >= collected && (here.memory[k] & ~memory) == 0 &&
+        if (o.length <= length && (here.memory[k] & ~memory) == 0 &&
             o.profit - cuts.charge(here.cuts[k].only_here(cut_memory)) >= collected) {
           dominated = true;
           break;
         }
       }
       if (dominated) continue;
-      for (std::size_t k = 0; k < here.size();) {
+      here.remove_if_from(here.first_at_most(collected), [&](std::size_t k) {
         const LiveLabels::Key& o = here.keys[k];
-        if (length <= o.length && collected >= o.profit && (memory & ~here.memory[k]) == 0 &&
+        if (length <= o.length && (memory & ~here.memory[k]) == 0 &&
             collected - cuts.charge(cut_memory.only_here(here.cuts[k])) >= o.profit) {
           result.dead[static_cast<std::size_t>(here.index[k])] = 1;
-          here.remove(k);
-        } else {
-          ++k;
+          return true;
         }
-      }
+        return false;
+      });
       if (labels_per_node > 0 && static_cast<int>(here.size()) >= labels_per_node) {
         result.truncated = true;
-        // The poorest by what it collected net of its length (the length weighs in phase 2).
-        const auto net = [&](const LiveLabels::Key& x) { return x.profit - length_weight * x.length; };
-        const auto poorest = static_cast<std::size_t>(
-            std::min_element(here.keys.begin(), here.keys.end(),
-                             [&](const LiveLabels::Key& x, const LiveLabels::Key& y) { return net(x) < net(y); }) -
-            here.keys.begin());
-        if (net(here.keys[poorest]) >= collected - length_weight * length) continue;
+        // The poorest by what it collected net of its length (the length weighs in phase 2), the
+        // newest of equals: the choice must not hang on the order the labels are stored in.
+        const auto net = [&](std::size_t k) { return here.keys[k].profit - length_weight * here.keys[k].length; };
+        std::size_t poorest = 0;
+        for (std::size_t k = 1; k < here.size(); ++k) {
+          if (net(k) < net(poorest) || (net(k) == net(poorest) && here.index[k] > here.index[poorest])) poorest = k;
+        }
+        if (net(poorest) >= collected - length_weight * length) continue;
         result.dead[static_cast<std::size_t>(here.index[poorest])] = 1;
-        here.remove(poorest);
+        here.remove_if_from(poorest, [&](std::size_t k) { return k == poorest; });
       }
       const int added = static_cast<int>(labels.size());
       labels.push_back(Label{next, index, length, collected, memory, cut_memory});
       result.dead.push_back(0);
-      here.add({length, collected}, memory, cut_memory, added);
+      here.insert({length, collected}, memory, cut_memory, added);
       queue.emplace(length, added);
       if (added % kLabelsPerCheck == 0 && deadline.expired()) {
         result.stopped = true;
@@ -422,18 +445,32 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, const CutPri
                  const std::vector<char>& arc_allowed, const Labelling& starts, const Labelling& ends,
                  const Deadline& deadline, ImprovingRoutes& found, bool& stopped) {
   const int end = f.end_node();
-  // Per first target, the undominated backward labels by decreasing net profit (profit less the
-  // weighted length): a scan stops as soon as the pair can no longer improve.
-  std::vector<std::vector<int>> ends_at(static_cast<std::size_t>(end + 1));
+  // Per first target, the undominated backward labels by increasing length, each with the largest
+  // net profit (profit less the weighted length) up to it. A start path leaves room for a prefix
+  // of them; its scan runs back from the longest that fits and stops once no shorter one can
+  // improve. (Most tails do not fit: scanning them by profit instead read a thousand too long per
+  // join on p4.4.m.) The scan reads what it tests from one packed array, not from the labels.
+  struct EndKey {
+    double profit;
+    Distance length;
+    double best_net_up_to_here;
+    Memory memory;
+    int label;
+  };
+  std::vector<std::vector<EndKey>> ends_at(static_cast<std::size_t>(end + 1));
   for (std::size_t k = 1; k < ends.labels.size(); ++k) {
-    if (!ends.dead[k]) ends_at[static_cast<std::size_t>(ends.labels[k].node)].push_back(static_cast<int>(k));
+    if (ends.dead[k]) continue;
+    const Label& label = ends.labels[k];
+    ends_at[static_cast<std::size_t>(label.node)].push_back(
+        EndKey{label.profit, label.length, 0.0, label.memory, static_cast<int>(k)});
   }
   for (auto& list : ends_at) {
-    const auto net = [&](int k) {
-      const Label& label = ends.labels[static_cast<std::size_t>(k)];
-      return label.profit - length_weight * label.length;
-    };
-    std::stable_sort(list.begin(), list.end(), [&](int x, int y) { return net(x) > net(y); });
+    std::stable_sort(list.begin(), list.end(), [](const EndKey& x, const EndKey& y) { return x.length < y.length; });
+    double best_net = -kInfinity;
+    for (EndKey& key : list) {
+      best_net = std::max(best_net, key.profit - length_weight * key.length);
+      key.best_net_up_to_here = best_net;
+    }
   }
   long long joins = 0;
   for (std::size_t s_index = 0; s_index < starts.labels.size(); ++s_index) {
@@ -445,17 +482,24 @@ void join_halves(const TopFormulation& f, const Neighbourhoods& ng, const CutPri
       const Distance length = head.length + arc.length;
       // Within the first half the grown path is a start label of its own.
       if (arc.head == end || length <= half || ng.forbids(head.node, head.memory, arc.head)) continue;
-      for (const int e_index : ends_at[static_cast<std::size_t>(arc.head)]) {
-        const Label& tail = ends.labels[static_cast<std::size_t>(e_index)];
-        const double value = head.profit + tail.profit - length_weight * (length + tail.length) - mu;
-        if (value <= found.cutoff()) break;
+      const auto& tails = ends_at[static_cast<std::size_t>(arc.head)];
+      const double head_net = head.profit - length_weight * length - mu;
+      if (tails.empty() || head_net + tails.back().best_net_up_to_here <= found.cutoff()) continue;
+      const auto fitting = std::partition_point(tails.begin(), tails.end(), [&](const EndKey& tail) {
+        return length + tail.length <= f.range_limit;
+      });
+      for (auto at = fitting; at != tails.begin();) {
+        const EndKey& tail = *--at;
+        if (head_net + tail.best_net_up_to_here <= found.cutoff()) break;
         if (++joins % kLabelsPerCheck == 0 && deadline.expired()) {
           stopped = true;
           return;
         }
-        if (length + tail.length > f.range_limit) continue;
+        const double value = head.profit + tail.profit - length_weight * (length + tail.length) - mu;
+        if (value <= found.cutoff()) continue;
         if ((ng.translate(arc.head, tail.memory, head.node) & head.memory) != 0) continue;
-        found.offer(value - cuts.charge(head.cuts.both(tail.cuts)), static_cast<int>(s_index), e_index);
+        const CutMemory& tail_cuts = ends.labels[static_cast<std::size_t>(tail.label)].cuts;
+        found.offer(value - cuts.charge(head.cuts.both(tail_cuts)), static_cast<int>(s_index), tail.label);
       }
     }
   }

@@ -106,6 +106,26 @@ TEST(RouteBound, BrokenTriangleInequalityKeepsTheBoundValid) {
   }
 }
 
+TEST(RouteBound, ARouteExactlyAsLongAsTheRangeIsPriced) {
+  // Base (0,0), targets (0,3), (4,3), (4,0): the one route through all three is 14 long, exactly
+  // the range, and every shorter route misses one. A join of the two halves that wants room to
+  // spare misses it, and the LP of the rest (pairs of targets) stays at 2.
+  testing::TinySpec spec;
+  spec.targets = {{0.0, 3.0}, {4.0, 3.0}, {4.0, 0.0}};
+  spec.scores = {1, 1, 1};
+  spec.range = 14.0;
+  const Instance instance = make_instance(spec);
+  ASSERT_EQ(optimum(instance), 3);
+  for (const bool bidirectional : {true, false}) {
+    RouteBoundOptions options;
+    options.bidirectional = bidirectional;
+    options.heuristic_labels_per_node = 0;
+    const ScoreBound bound = bound_of(instance, options);
+    EXPECT_TRUE(bound.converged) << bidirectional;
+    EXPECT_GE(bound.bound + 1e-6, 3.0) << bidirectional;
+  }
+}
+
 TEST(RouteBound, CutShortItStillBoundsOrClaimsNothing) {
   Rng rng(4);
   for (int trial = 0; trial < 10; ++trial) {
@@ -539,7 +559,7 @@ TEST(RouteBound, CutsWithAnyMemoryArePricedAsTheMasterCountsThem) {
   Rng rng(1717);
   int compared = 0;
   int memory_mattered = 0;  // the random memories gave another LP value than full ones
-  for (int trial = 0; trial < 200; ++trial) {
+  for (int trial = 0; trial < 400; ++trial) {
     const int size = 9 + static_cast<int>(rng.below(4));
     const Instance instance = trial % 2 == 0 ? make_instance(random_spec(rng, size)) : stretched_instance(rng, size);
     const mip::TopFormulation f = mip::build_formulation(instance);
