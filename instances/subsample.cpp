@@ -28,38 +28,8 @@ Instance subsample(const Instance& instance, int count, Seed seed) {
   pool.resize(static_cast<std::size_t>(count));
   std::sort(pool.begin(), pool.end());
 
-  std::vector<NodeIndex> kept{Instance::start_depot()};
-  kept.insert(kept.end(), pool.begin(), pool.end());
-  kept.push_back(instance.end_depot());
-
-  InstanceBuilder builder;
-  builder.name(instance.name() + "-k" + std::to_string(count) + "s" + std::to_string(seed))
-      .source_path(instance.source_path())
-      .format(instance.format())
-      .fleet(instance.uavs(), instance.flight_range())
-      .closed_tours(instance.closed_tours());
-  for (const NodeIndex node : kept) {
-    if (instance.has_coordinates()) {
-      builder.add_node(instance.source_id(node), instance.coordinates(node), instance.score(node));
-    } else {
-      builder.add_node(instance.source_id(node), instance.score(node));
-    }
-  }
-  if (instance.explicit_distances()) {
-    // Distances are copied from the matrix, so rounded and explicit distances survive.
-    const auto n = static_cast<Eigen::Index>(kept.size());
-    DistanceMatrix distances(n, n);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      for (Eigen::Index j = 0; j < n; ++j) {
-        distances(i, j) = instance.distance(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(j)]);
-      }
-    }
-    builder.distances(std::move(distances));
-  } else {
-    // The same rule on the same coordinates gives the same distances (the depots stay first and last).
-    builder.distance_rule(instance.distance_rule());
-  }
-  return std::move(builder).build();
+  return restricted_to_targets(instance, pool,
+                               instance.name() + "-k" + std::to_string(count) + "s" + std::to_string(seed));
 }
 
 }  // namespace uavcover

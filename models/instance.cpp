@@ -100,6 +100,45 @@ DistanceMatrix Instance::dense_distances() const {
   return matrix;
 }
 
+Instance restricted_to_targets(const Instance& instance, const std::vector<NodeIndex>& targets, std::string name) {
+  std::vector<NodeIndex> kept{Instance::start_depot()};
+  for (const NodeIndex target : targets) {
+    if (!instance.is_target(target) || target <= kept.back()) {
+      throw std::invalid_argument("restricted_to_targets: targets must be ascending targets of " + instance.name());
+    }
+    kept.push_back(target);
+  }
+  kept.push_back(instance.end_depot());
+  InstanceBuilder builder;
+  builder.name(std::move(name))
+      .source_path(instance.source_path())
+      .format(instance.format())
+      .fleet(instance.uavs(), instance.flight_range())
+      .closed_tours(instance.closed_tours());
+  for (const NodeIndex node : kept) {
+    if (instance.has_coordinates()) {
+      builder.add_node(instance.source_id(node), instance.coordinates(node), instance.score(node));
+    } else {
+      builder.add_node(instance.source_id(node), instance.score(node));
+    }
+  }
+  if (instance.explicit_distances()) {
+    // Copied from the matrix, so rounded and explicit distances survive.
+    const auto n = static_cast<Eigen::Index>(kept.size());
+    DistanceMatrix distances(n, n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      for (Eigen::Index j = 0; j < n; ++j) {
+        distances(i, j) = instance.distance(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(j)]);
+      }
+    }
+    builder.distances(std::move(distances));
+  } else {
+    // The same rule on the same coordinates gives the same distances (the depots stay first and last).
+    builder.distance_rule(instance.distance_rule());
+  }
+  return std::move(builder).build();
+}
+
 Instance Instance::renamed(std::string name) const {
   Instance copy = *this;
   copy.name_ = std::move(name);

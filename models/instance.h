@@ -165,6 +165,11 @@ class InstanceBuilder {
   Instance build_from(std::optional<DistanceMatrix>& distances) const;
 };
 
+// The instance with only `targets` (ascending targets of `instance`) between its depots, under
+// another name: the same fleet, coordinates and rule, or the same matrix entries, so every distance
+// is the same number. Target k of the result is targets[k - 1] of `instance`.
+Instance restricted_to_targets(const Instance& instance, const std::vector<NodeIndex>& targets, std::string name);
+
 // Instances are limited by the memory they take, estimated before anything is allocated: an
 // explicit matrix takes 8 n² bytes (and its reader holds the weights once more while loading), a
 // coordinate instance about kBytesPerCoordinateNode per node while it is read.

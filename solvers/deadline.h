@@ -2,7 +2,9 @@
 // When a solver must stop: a wall-clock deadline on the steady clock, and an external stop flag
 // (set by the CLI's SIGINT handler) so that an interrupted run returns the best solution so far.
 #include <atomic>
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <limits>
 
 namespace uavcover {
@@ -39,5 +41,12 @@ class Deadline {
   Clock::time_point end_;
   const std::atomic<bool>* stop_flag_ = nullptr;
 };
+
+// A deadline for a step that may take `share` of the time `deadline` has left (no limit when it has
+// none), with the same stop flag.
+inline Deadline share_of_time_left(const Deadline& deadline, double share) {
+  const double left = deadline.remaining_s();
+  return Deadline(std::isfinite(left) ? std::max(1e-3, left * share) : 0.0, deadline.stop_flag());
+}
 
 }  // namespace uavcover

@@ -292,11 +292,6 @@ Score round_score_bound(double bound, Score granularity) {
          granularity;
 }
 
-Deadline share_of_time_left(const Deadline& deadline, double share) {
-  const double left = deadline.remaining_s();
-  return Deadline(std::isfinite(left) ? std::max(1e-3, left * share) : 0.0, deadline.stop_flag());
-}
-
 CoinPackedVector score_row(const TopFormulation& f) {
   CoinPackedVector row;
   for (int t = 1; t <= f.num_targets(); ++t) row.insert(f.y_column(t), static_cast<double>(f.score[static_cast<std::size_t>(t)]));

@@ -84,8 +84,6 @@ Distance distance_of(const TopFormulation& f, const double* values);
 inline constexpr double kScoreBoundNoise = 1e-6;
 // The largest multiple of the scores' gcd not above a bound that may carry LP noise.
 Score round_score_bound(double bound, Score granularity);
-// A deadline for a step that may take `share` of the time `deadline` has left.
-Deadline share_of_time_left(const Deadline& deadline, double share);
 // Σ p_i y_i, the score as a row.
 CoinPackedVector score_row(const TopFormulation& f);
 // Drops targets from routes that do not fit (never expected: CBC's candidates pass an exact check).

@@ -40,7 +40,6 @@ using mip::repair_ranges;
 using mip::round_score_bound;
 using mip::score_of;
 using mip::score_row;
-using mip::share_of_time_left;
 
 // ---- The solve as a pipeline of named stages over one proof state (docs/mip.md, "The proof
 // pipeline"). Each stage returns a typed report; the details are written once, from the reports.

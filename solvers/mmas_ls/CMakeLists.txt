@@ -19,4 +19,5 @@ target_sources(uavcover_solvers PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/colony.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/route_pool.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/path_relinking.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/decomposition.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mmas_ls_solver.cpp)

@@ -33,6 +33,11 @@ struct MmasLsParams {
   // stalls as the recombination; 0 = off.
   int elite_size = 6;
   double elite_distance = 0.1;  // least plan_distance between two elite plans
+  // Once the best has stalled for decomposition_share of the stall limit: for each route, a nested
+  // run on the problem without it (docs/mmas-ls.md, "Decomposition").
+  bool decomposition = true;
+  double decomposition_share = 0.5;
+  int decomposition_stall = 0;  // stall limit of each nested run; 0 = automatic
 
   static constexpr param::SetInfo kParameterSet{"mmas-ls", "mmas-ls (docs/mmas-ls.md)", param::Naming::key};
   static auto parameters() {
@@ -122,6 +127,19 @@ struct MmasLsParams {
             .with_help("least share of legs two elite plans must differ in")
             .at_least(0.0)
             .at_most(1.0),
+        param::declare("decomposition", &P::decomposition)
+            .with_flag("--no-decomposition")
+            .with_help("no nested runs around each route of the best plan when the search stalls"),
+        param::declare("decomposition_share", &P::decomposition_share)
+            .with_flag("--decomposition-share")
+            .with_help("share of the stall limit the best waits for before the decomposition")
+            .above(0.0)
+            .at_most(1.0),
+        param::declare("decomposition_stall", &P::decomposition_stall)
+            .with_flag("--decomposition-stall")
+            .with_help("iterations without improvement that end each nested run of the decomposition")
+            .at_least(0)
+            .zero_meaning("automatic"),
     };
   }
 

@@ -1,6 +1,7 @@
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <limits>
 #include <optional>
@@ -8,6 +9,7 @@
 #include <vector>
 
 #include "solvers/mmas_ls/colony.h"
+#include "solvers/mmas_ls/decomposition.h"
 #include "solvers/mmas_ls/large_instance.h"
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/path_relinking.h"
@@ -25,6 +27,15 @@ namespace uavcover {
 // scale stays the 6 n it was tuned with, so up to the stop a run takes the same path with either.
 int default_stall_iterations(int reachable_targets) { return std::max(300, 6 * reachable_targets); }
 int default_restart_iterations(int reachable_targets) { return std::max(25, std::max(300, 6 * reachable_targets) / 4); }
+// #16: the nested runs find their gains early (iterations 5-180 of the problems without a route
+// of p4.3.o, p4.4.m and p5.4.w), so they stop sooner than a whole run.
+int default_decomposition_stall(int reachable_targets) { return std::max(100, 2 * reachable_targets); }
+// Decomposition for 3 to 4 UAVs. With 2 the nested run is one route, which the local search already
+// keeps at its best (no gain on p4.2.q, p7.2.i). With more, the problem without one route is nearly
+// the whole problem again: on ch150 (FR = CD, seed 1) with 5, 6 and 7 UAVs a round cost 11.5, 9.5
+// and 22 s of CPU, more than the rest of the run, and gained nothing.
+constexpr int kFewestDecomposedUavs = 3;
+constexpr int kMostDecomposedUavs = 4;
 
 namespace {
 
@@ -142,8 +153,66 @@ class MmasLsSolver final : public Solver {
       best_found_cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     };
 
+    // Decomposition (decomposition.h): nested runs of this solver, without decomposition, each from
+    // its own seed, so the same for any thread count.
+    const bool decomposing = params_.decomposition && !large && instance.uavs() >= kFewestDecomposedUavs &&
+                             instance.uavs() <= kMostDecomposedUavs;
+    const long long decomposition_point =
+        std::max(1LL, std::llround(params_.decomposition_share * static_cast<double>(stall_limit)));
+    int decompositions = 0;
+    mmas_ls::SolvedRoutes solved_routes;
+    int decomposition_gains = 0;
+    double decomposition_time = 0.0;
+    const auto solve_subproblem = [&](const Instance& subproblem, int index) {
+      MmasLsParams nested_params = params_;
+      nested_params.decomposition = false;
+      nested_params.stall_iterations =
+          params_.decomposition_stall > 0
+              ? params_.decomposition_stall
+              : default_decomposition_stall(static_cast<int>(subproblem.reachable_targets().size()));
+      MmasLsSolver nested(nested_params);
+      SolveContext nested_context;
+      nested_context.seed = Rng::derive(context.seed, 0, 1000u * static_cast<std::uint64_t>(decompositions) +
+                                                               static_cast<std::uint64_t>(index))
+                                .next();
+      nested_context.deadline = share_of_time_left(context.deadline, 1.0);
+      nested_context.threads = context.threads;
+      return nested.solve(subproblem, nested_context).solution;
+    };
+
     while (best.score() < bound) {
       if (params_.iterations > 0 && iteration >= params_.iterations) break;
+      // Once per stalled best, part way to the stall limit: a gain leaves the search a fresh stall;
+      // without one, the run stops where it would have, one round later.
+      if (decomposing && since_improvement == decomposition_point && !context.deadline.expired()) {
+        ++decompositions;
+        if (context.progress) {
+          context.progress(Progress{iteration, params_.iterations, best.score(), best.total_distance(),
+                                    static_cast<double>(bound), "decomposition"});
+        }
+        const double decomposition_start = context.deadline.elapsed_s();
+        std::optional<Plan> resolved =
+            mmas_ls::resolve_around_each_route(best, solve_subproblem, context.deadline, solved_routes);
+        if (resolved) local_search.run(*resolved);
+        decomposition_time += context.deadline.elapsed_s() - decomposition_start;
+        if (resolved && is_better(resolved->objective(), best.objective())) {
+          best = std::move(*resolved);
+          ++decomposition_gains;
+          since_improvement = 0;
+          best_iteration = iteration;
+          found_best();
+          if (pool_interval > 0) pool.add(best);
+          if (relinking) elite.offer(best);
+          if (!chains.empty()) {
+            chains[0] = best;
+            chain_best[0] = best;
+            chain_stall[0] = 0;
+          }
+          recombination_wait = params_.pool_interval;
+          next_recombination = recombination_wait;
+          continue;
+        }
+      }
       if (since_improvement >= stall_limit) break;
       if (context.deadline.expired()) {
         result.stats.interrupted = true;
@@ -319,6 +388,9 @@ class MmasLsSolver final : public Solver {
                             {"recombination_time_s", recombination_time},
                             {"relinks", relinks},
                             {"relink_gains", relink_gains},
+                            {"decompositions", decompositions},
+                            {"decomposition_gains", decomposition_gains},
+                            {"decomposition_time_s", decomposition_time},
                             {"best_found_s", best_found_s},
                             {"best_found_cpu_s", best_found_cpu_s},
                             {"reachable_targets", reachable.size()},

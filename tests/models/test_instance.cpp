@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "models/instance.h"
 #include "models/random.h"
@@ -127,6 +128,44 @@ TEST(Instance, DistancesOnDemandEqualTheTable) {
       }
     }
   }
+}
+
+// A restriction keeps the fleet, and every kept node's score, source id and distances, for a rule
+// on coordinates and for an explicit matrix; it refuses depots and unsorted targets.
+TEST(Instance, RestrictedToTargetsKeepsEveryKeptDistance) {
+  Rng rng(3);
+  InstanceBuilder by_rule;
+  for (int k = 0; k < 12; ++k) {
+    by_rule.add_node(10 + k, {rng.uniform() * 50, rng.uniform() * 50}, k == 0 || k == 11 ? 0 : k);
+  }
+  const Instance rule_instance = by_rule.fleet(3, 40.0).build();
+  InstanceBuilder by_matrix;
+  for (int k = 0; k < 12; ++k) by_matrix.add_node(10 + k, k == 0 || k == 11 ? 0 : k);
+  DistanceMatrix matrix = rule_instance.dense_distances();
+  matrix(3, 7) += 1.5;  // asymmetric, off any rule
+  const Instance matrix_instance = by_matrix.distances(matrix).fleet(3, 40.0).build();
+  const std::vector<NodeIndex> targets{2, 3, 7, 10};
+  for (const Instance* instance : {&rule_instance, &matrix_instance}) {
+    const Instance kept = restricted_to_targets(*instance, targets, "kept");
+    EXPECT_EQ(kept.name(), "kept");
+    EXPECT_EQ(kept.uavs(), 3);
+    EXPECT_EQ(kept.flight_range(), 40.0);
+    ASSERT_EQ(kept.num_targets(), 4);
+    std::vector<NodeIndex> parent{Instance::start_depot()};
+    parent.insert(parent.end(), targets.begin(), targets.end());
+    parent.push_back(instance->end_depot());
+    for (NodeIndex a = 0; a < kept.num_nodes(); ++a) {
+      const NodeIndex pa = parent[static_cast<std::size_t>(a)];
+      EXPECT_EQ(kept.score(a), instance->score(pa));
+      EXPECT_EQ(kept.source_id(a), instance->source_id(pa));
+      for (NodeIndex b = 0; b < kept.num_nodes(); ++b) {
+        EXPECT_EQ(kept.distance(a, b), instance->distance(pa, parent[static_cast<std::size_t>(b)]));
+      }
+    }
+  }
+  EXPECT_THROW(restricted_to_targets(rule_instance, {3, 2}, "unsorted"), std::invalid_argument);
+  EXPECT_THROW(restricted_to_targets(rule_instance, {0, 2}, "depot"), std::invalid_argument);
+  EXPECT_THROW(restricted_to_targets(rule_instance, {2, 11}, "end depot"), std::invalid_argument);
 }
 
 // A dense matrix is handed out only within its memory limit, with a one-line refusal beyond.

@@ -14,6 +14,7 @@
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 #include "solvers/mmas_ls/neighbours.h"
 #include "solvers/nn/nn_solver.h"
+#include "tests/solvers/mmas_ls/plans.h"
 #include "validation/validator.h"
 
 namespace uavcover {
@@ -48,11 +49,7 @@ ValidationReport validate(const Instance& instance, const Solution& solution) {
 }
 
 SolveResult solve(const Instance& instance, const MmasLsParams& params, int threads) {
-  auto solver = make_mmas_ls_solver(params);
-  SolveContext context;
-  context.seed = 7;
-  context.threads = threads;
-  return solver->solve(instance, context);
+  return uavcover::testing::solve_mmas_ls(instance, params, 7, threads);
 }
 
 TEST(MmasLsLargeInstances, SwitchSitsAboveTheThreshold) {

@@ -12,6 +12,7 @@
 #include "solvers/mmas_ls/mmas_ls_solver.h"
 #include "solvers/nn/nn_solver.h"
 #include "solvers/registry.h"
+#include "tests/solvers/mmas_ls/plans.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
 #include "validation/validator.h"
 
@@ -27,11 +28,7 @@ ValidationReport validate(const Instance& instance, const Solution& solution) {
 }
 
 SolveResult run(const Instance& instance, const MmasLsParams& params, Seed seed, int threads = 1) {
-  auto solver = make_mmas_ls_solver(params);
-  SolveContext context;
-  context.seed = seed;
-  context.threads = threads;
-  return solver->solve(instance, context);
+  return uavcover::testing::solve_mmas_ls(instance, params, seed, threads);
 }
 
 // Exact optimum score by brute force: Held-Karp shortest start->subset->end paths, then the best

@@ -21,24 +21,8 @@ namespace {
 
 using uavcover::testing::plan_of;
 using uavcover::testing::random_instance;
+using uavcover::testing::three_clusters;
 using uavcover::testing::valid;
-
-// Three clusters of two 5-score targets (east, west, north) and 3 UAVs whose range reaches one
-// cluster per route.
-Instance three_clusters() {
-  InstanceBuilder builder;
-  builder.name("three-clusters");
-  builder.add_node(0, Point{0.0, 0.0}, 0);
-  builder.add_node(1, Point{3.0, 0.0}, 5);
-  builder.add_node(2, Point{3.0, 1.0}, 5);
-  builder.add_node(3, Point{-3.0, 0.0}, 5);
-  builder.add_node(4, Point{-3.0, 1.0}, 5);
-  builder.add_node(5, Point{0.0, 3.0}, 5);
-  builder.add_node(6, Point{1.0, 3.0}, 5);
-  builder.add_node(7, Point{0.0, 0.0}, 0);
-  builder.fleet(3, 8.0);
-  return builder.build();
-}
 
 TEST(PathRelinking, PlanDistanceIgnoresRouteOrderAndDirection) {
   const Instance instance = three_clusters();
