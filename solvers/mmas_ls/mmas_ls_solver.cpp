@@ -33,7 +33,7 @@ int default_decomposition_stall(int reachable_targets) { return std::max(100, 2 
 // Decomposition for 3 to 4 UAVs. With 2 the nested run is one route, which the local search already
 // keeps at its best (no gain on p4.2.q, p7.2.i). With more, the problem without one route is nearly
 // the whole problem again: on ch150 (FR = CD, seed 1) with 5, 6 and 7 UAVs a round cost 11.5, 9.5
-// and 22 s of CPU, more than the rest of the run, and gained nothing.
+// and 22 s of CPU, more than the rest of the run, and gained nothing (nor with 5 UAVs, seeds 2-5).
 constexpr int kFewestDecomposedUavs = 3;
 constexpr int kMostDecomposedUavs = 4;
 
