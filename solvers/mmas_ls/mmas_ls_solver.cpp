@@ -152,6 +152,18 @@ class MmasLsSolver final : public Solver {
       best_found_s = context.deadline.elapsed_s();
       best_found_cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
     };
+    // A best found beside the colony and the chains (decomposition, recombination, relinking): the
+    // stall count starts again and the first chain goes on from it.
+    const auto restart_from_new_best = [&] {
+      since_improvement = 0;
+      best_iteration = iteration;
+      found_best();
+      if (!chains.empty()) {
+        chains[0] = best;
+        chain_best[0] = best;
+        chain_stall[0] = 0;
+      }
+    };
 
     // Decomposition (decomposition.h): nested runs of this solver, without decomposition, each from
     // its own seed, so the same for any thread count.
@@ -198,16 +210,9 @@ class MmasLsSolver final : public Solver {
         if (resolved && is_better(resolved->objective(), best.objective())) {
           best = std::move(*resolved);
           ++decomposition_gains;
-          since_improvement = 0;
-          best_iteration = iteration;
-          found_best();
+          restart_from_new_best();
           if (pool_interval > 0) pool.add(best);
           if (relinking) elite.offer(best);
-          if (!chains.empty()) {
-            chains[0] = best;
-            chain_best[0] = best;
-            chain_stall[0] = 0;
-          }
           recombination_wait = params_.pool_interval;
           next_recombination = recombination_wait;
           continue;
@@ -303,15 +308,8 @@ class MmasLsSolver final : public Solver {
             pool.add(*combined);
             if (is_better(combined->objective(), best.objective())) {
               best = *combined;
-              since_improvement = 0;
-              best_iteration = iteration;
-              found_best();
+              restart_from_new_best();
               ++recombination_gains;
-              if (!chains.empty()) {
-                chains[0] = best;
-                chain_best[0] = best;
-                chain_stall[0] = 0;
-              }
             }
           }
           if (since_improvement > 0) recombination_wait *= params_.pool_backoff;
@@ -332,16 +330,9 @@ class MmasLsSolver final : public Solver {
             }
           }
           if (is_better(best.objective(), start.objective())) {
-            since_improvement = 0;
-            best_iteration = iteration;
-            found_best();
+            restart_from_new_best();
             ++relink_gains;
             elite.offer(best);
-            if (!chains.empty()) {
-              chains[0] = best;
-              chain_best[0] = best;
-              chain_stall[0] = 0;
-            }
           }
         }
         next_recombination = since_improvement == 0 ? params_.pool_interval
