@@ -16,46 +16,14 @@
 #include "solvers/mmas_ls/operators/two_opt.h"
 #include "solvers/mmas_ls/route_shortening.h"
 #include "solvers/routes/plan.h"
+#include "tests/solvers/mmas_ls/random_instances.h"
 #include "validation/validator.h"
 
 namespace uavcover::mmas_ls {
 namespace {
 
 using routes::Plan;
-
-// Random points; with `asymmetric` the same distances as an explicit matrix, each entry stretched
-// by up to 30 % on its own, so that d(i, j) != d(j, i).
-Instance random_instance(Rng& rng, int targets, bool closed, bool asymmetric) {
-  InstanceBuilder builder;
-  builder.name("shortening");
-  std::vector<Point> points;
-  points.push_back(Point{rng.uniform() * 100.0, rng.uniform() * 100.0});
-  for (int t = 1; t <= targets; ++t) points.push_back(Point{rng.uniform() * 100.0, rng.uniform() * 100.0});
-  points.push_back(closed ? points.front() : Point{rng.uniform() * 100.0, rng.uniform() * 100.0});
-  const int nodes = static_cast<int>(points.size());
-  for (int k = 0; k < nodes; ++k) {
-    const Score score = k == 0 || k == nodes - 1 ? 0 : 1;
-    if (asymmetric) {
-      builder.add_node(k, score);
-    } else {
-      builder.add_node(k, points[static_cast<std::size_t>(k)], score);
-    }
-  }
-  if (asymmetric) {
-    DistanceMatrix matrix(nodes, nodes);
-    for (int i = 0; i < nodes; ++i) {
-      for (int j = 0; j < nodes; ++j) {
-        const Point& a = points[static_cast<std::size_t>(i)];
-        const Point& b = points[static_cast<std::size_t>(j)];
-        matrix(i, j) = i == j ? 0.0 : std::hypot(a.x - b.x, a.y - b.y) * (1.0 + 0.3 * rng.uniform());
-      }
-    }
-    builder.distances(std::move(matrix));
-  }
-  builder.closed_tours(closed);
-  builder.fleet(1, 1e9);  // every order fits: the sweeps only shorten
-  return builder.build();
-}
+using uavcover::testing::random_unit_score_instance;
 
 // A plan flying every target on one route, in random order.
 Plan random_route(const Instance& instance, Rng& rng) {
@@ -142,7 +110,7 @@ TEST_P(RouteShorteningSweeps, ApplyTheMovesOfThePlainSweepsInTheSameOrder) {
   Rng rng(31 + static_cast<Seed>(c.targets) + (c.asymmetric ? 1000 : 0) + (c.closed ? 7 : 0));
   int changed_routes = 0;
   for (int trial = 0; trial < 12; ++trial) {
-    const Instance instance = random_instance(rng, c.targets, c.closed, c.asymmetric);
+    const Instance instance = random_unit_score_instance(rng, c.targets, c.closed, c.asymmetric);
     const bool symmetric = symmetric_distances(instance);
     ASSERT_EQ(symmetric, !c.asymmetric);
     const RouteShortening shortening(symmetric, nullptr);

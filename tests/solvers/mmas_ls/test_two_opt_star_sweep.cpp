@@ -1,0 +1,122 @@
+// The local search's 2-opt* sweep skips the cut pairs whose four legs show no gain before
+// evaluate() sees them. It must apply the same moves, in the same order, as the plain sweep over
+// every cut pair of every pair of routes (written out here): a run of mmas-ls stays bit for bit
+// what it was. Checked on random plans over points and asymmetric matrices, on closed tours and on
+// open ones (where a route left with no targets also saves d(start, end)), with loose and binding
+// ranges.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <vector>
+
+#include "models/random.h"
+#include "solvers/mmas_ls/local_search.h"
+#include "solvers/mmas_ls/operators/two_opt_star.h"
+#include "solvers/routes/plan.h"
+#include "tests/solvers/mmas_ls/random_instances.h"
+#include "validation/validator.h"
+
+namespace uavcover::mmas_ls {
+namespace {
+
+using routes::path_length;
+using routes::Plan;
+using uavcover::testing::random_unit_score_instance;
+
+// The plain sweep: for each pair of routes, every cut pair in order, each improving swap applied
+// as it is met; pass after pass until one applies nothing.
+void plain_two_opt_star(Plan& plan) {
+  const TwoOptStar two_opt_star;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (int ra = 0; ra < plan.num_routes(); ++ra) {
+      for (int rb = ra + 1; rb < plan.num_routes(); ++rb) {
+        for (int ia = 0; ia <= plan.route_size(ra); ++ia) {
+          for (int ib = 0; ib <= plan.route_size(rb); ++ib) {
+            const TwoOptStar::Move move{ra, ia, rb, ib};
+            const auto delta = two_opt_star.evaluate(plan, move);
+            if (delta && improves(*delta)) {
+              two_opt_star.apply(plan, move);
+              again = true;
+            }
+          }
+        }
+      }
+    }
+  }
+}
+
+// Every target, in random order, cut into `uavs` routes at random places (some may be empty).
+std::vector<std::vector<NodeIndex>> random_routes(const Instance& instance, int uavs, Rng& rng) {
+  std::vector<NodeIndex> order(static_cast<std::size_t>(instance.num_targets()));
+  std::iota(order.begin(), order.end(), instance.first_target());
+  for (std::size_t k = order.size(); k > 1; --k) std::swap(order[k - 1], order[rng.below(k)]);
+  std::vector<std::size_t> cuts{0, order.size()};
+  for (int r = 1; r < uavs; ++r) cuts.push_back(rng.below(order.size() + 1));
+  std::sort(cuts.begin(), cuts.end());
+  std::vector<std::vector<NodeIndex>> routes;
+  for (std::size_t r = 0; r + 1 < cuts.size(); ++r) {
+    routes.emplace_back(order.begin() + static_cast<std::ptrdiff_t>(cuts[r]),
+                        order.begin() + static_cast<std::ptrdiff_t>(cuts[r + 1]));
+  }
+  return routes;
+}
+
+struct Case {
+  int targets;
+  int uavs;
+  bool closed;
+  bool asymmetric;
+  bool binding_range;  // the range is the longest random route: a swap may not lengthen beyond it
+};
+
+class TwoOptStarSweep : public ::testing::TestWithParam<Case> {};
+
+TEST_P(TwoOptStarSweep, AppliesTheMovesOfThePlainSweepInTheSameOrder) {
+  const Case c = GetParam();
+  Rng rng(57 + static_cast<Seed>(c.targets * 10 + c.uavs) + (c.asymmetric ? 1000 : 0) + (c.closed ? 7 : 0) +
+          (c.binding_range ? 300 : 0));
+  int changed_plans = 0;
+  int emptied_routes = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Instance loose = random_unit_score_instance(rng, c.targets, c.closed, c.asymmetric, c.uavs);
+    const std::vector<std::vector<NodeIndex>> routes = random_routes(loose, c.uavs, rng);
+    Distance longest = 0.0;
+    for (const auto& route : routes) longest = std::max(longest, path_length(loose, route));
+    const Instance instance = c.binding_range ? loose.with_fleet(c.uavs, std::max(longest, 1.0)) : loose;
+    Plan start(instance);
+    for (int r = 0; r < c.uavs; ++r) start.assign(r, routes[static_cast<std::size_t>(r)]);
+
+    Plan swept = start;
+    Plan plain = start;
+    const bool changed = LocalSearch(instance, 6).improve(swept, Neighbourhood::two_opt_star);
+    plain_two_opt_star(plain);
+    bool plain_changed = false;
+    for (int r = 0; r < c.uavs; ++r) {
+      EXPECT_EQ(swept.route(r), plain.route(r)) << "route " << r << ", trial " << trial;
+      EXPECT_EQ(swept.length(r), plain.length(r)) << "route " << r << ", trial " << trial;
+      plain_changed |= plain.route(r) != start.route(r);
+      if (plain.route_size(r) == 0 && start.route_size(r) > 0) ++emptied_routes;
+    }
+    EXPECT_EQ(changed, plain_changed) << "trial " << trial;
+    changed_plans += changed ? 1 : 0;
+    ClaimedSolution claimed;
+    for (int r = 0; r < c.uavs; ++r) claimed.routes.push_back(swept.route(r));
+    EXPECT_TRUE(validate_solution(instance, claimed).ok()) << "trial " << trial;
+  }
+  EXPECT_GT(changed_plans, 0) << "the sweeps never moved anything: the comparison proves nothing";
+  if (!c.closed && !c.binding_range) {
+    EXPECT_GT(emptied_routes, 0) << "no swap left a route empty: the unscreened cut pairs were not exercised";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomPlans, TwoOptStarSweep,
+                         ::testing::Values(Case{8, 2, true, false, false}, Case{30, 3, false, false, false},
+                                           Case{30, 4, false, false, true}, Case{40, 2, true, false, true},
+                                           Case{20, 3, false, true, false}, Case{35, 4, true, true, true},
+                                           Case{25, 5, false, true, true}));
+
+}  // namespace
+}  // namespace uavcover::mmas_ls
