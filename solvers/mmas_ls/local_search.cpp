@@ -158,14 +158,30 @@ bool LocalSearch::relocate_sweep(Plan& plan) const {
 }
 
 // Each routed target u tries swapping with the route neighbours of its nearest targets w on other
-// routes (so that u lands next to w); the first improving swap is applied.
+// routes (so that u lands next to w); the first improving swap is applied. The change is
+// evaluate()'s arithmetic with u's legs read once, and a swap that shows no gain is skipped before
+// evaluate() and its range checks (the moves applied are unchanged).
 bool LocalSearch::exchange_sweep(Plan& plan) const {
   return sweep_routed_targets(plan, [this] { return out_of_time(); }, [&](NodeIndex u) {
+    const int ra = plan.route_of(u);
+    const int ia = plan.position_of(u);
+    const NodeIndex pa = plan.node_before(ra, ia);
+    const NodeIndex qa = plan.node_after(ra, ia);
+    const Distance pa_u = plan.d(pa, u);
+    const Distance u_qa = plan.d(u, qa);
     for (NodeIndex w : neighbours_[static_cast<std::size_t>(u)]) {
       const int rb = plan.route_of(w);
-      if (rb < 0 || rb == plan.route_of(u)) continue;
+      if (rb < 0 || rb == ra) continue;
       for (int offset : {-1, 1}) {
-        const Exchange::Move move{plan.route_of(u), plan.position_of(u), rb, plan.position_of(w) + offset};
+        const int ib = plan.position_of(w) + offset;
+        if (ib < 0 || ib >= plan.route_size(rb)) continue;
+        const NodeIndex v = plan.route(rb)[static_cast<std::size_t>(ib)];
+        const NodeIndex pb = plan.node_before(rb, ib);
+        const NodeIndex qb = plan.node_after(rb, ib);
+        const Distance change_a = plan.d(pa, v) + plan.d(v, qa) - pa_u - u_qa;
+        const Distance change_b = plan.d(pb, u) + plan.d(u, qb) - plan.d(pb, v) - plan.d(v, qb);
+        if (!improves(Delta{0, change_a + change_b})) continue;
+        const Exchange::Move move{ra, ia, rb, ib};
         const auto delta = exchange_.evaluate(plan, move);
         if (delta && improves(*delta)) {
           exchange_.apply(plan, move);

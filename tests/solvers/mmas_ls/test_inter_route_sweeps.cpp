@@ -1,9 +1,10 @@
-// The local search's 2-opt* sweep skips the cut pairs whose four legs show no gain before
-// evaluate() sees them. It must apply the same moves, in the same order, as the plain sweep over
-// every cut pair of every pair of routes (written out here): a run of mmas-ls stays bit for bit
-// what it was. Checked on random plans over points and asymmetric matrices, on closed tours and on
-// open ones (where a route left with no targets also saves d(start, end)), with loose and binding
-// ranges.
+// The local search's inter-route sweeps screen moves before evaluate() sees them: 2-opt* skips
+// the cut pairs whose four legs show no gain, exchange the swaps whose change (evaluate()'s
+// arithmetic, the target's own legs read once) shows none. Each must apply the same moves, in the
+// same order, as the plain sweep that evaluates every move (written out here): a run of mmas-ls
+// stays bit for bit what it was. Checked on random plans over points and asymmetric matrices, on
+// closed tours and on open ones (where a route left with no targets also saves d(start, end)),
+// with loose and binding ranges.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,6 +13,8 @@
 
 #include "models/random.h"
 #include "solvers/mmas_ls/local_search.h"
+#include "solvers/mmas_ls/neighbours.h"
+#include "solvers/mmas_ls/operators/exchange.h"
 #include "solvers/mmas_ls/operators/two_opt_star.h"
 #include "solvers/routes/plan.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
@@ -48,6 +51,34 @@ void plain_two_opt_star(Plan& plan) {
   }
 }
 
+// The plain exchange sweep: each routed target, in the plan's reachable order, swaps with the
+// first route neighbour of one of its nearest targets on another route that improves; pass after
+// pass until one applies nothing.
+void plain_exchange(Plan& plan, const NearestTargetLists& neighbours) {
+  const Exchange exchange;
+  bool again = true;
+  while (again) {
+    again = false;
+    for (NodeIndex u : plan.reachable()) {
+      if (!plan.is_routed(u)) continue;
+      bool moved = false;
+      for (NodeIndex w : neighbours[static_cast<std::size_t>(u)]) {
+        const int rb = plan.route_of(w);
+        if (moved || rb < 0 || rb == plan.route_of(u)) continue;
+        for (int offset : {-1, 1}) {
+          const Exchange::Move move{plan.route_of(u), plan.position_of(u), rb, plan.position_of(w) + offset};
+          const auto delta = exchange.evaluate(plan, move);
+          if (delta && improves(*delta)) {
+            exchange.apply(plan, move);
+            moved = again = true;
+            break;
+          }
+        }
+      }
+    }
+  }
+}
+
 // Every target, in random order, cut into `uavs` routes at random places (some may be empty).
 std::vector<std::vector<NodeIndex>> random_routes(const Instance& instance, int uavs, Rng& rng) {
   std::vector<NodeIndex> order(static_cast<std::size_t>(instance.num_targets()));
@@ -72,14 +103,18 @@ struct Case {
   bool binding_range;  // the range is the longest random route: a swap may not lengthen beyond it
 };
 
-class TwoOptStarSweep : public ::testing::TestWithParam<Case> {};
+class InterRouteSweeps : public ::testing::TestWithParam<Case> {};
 
-TEST_P(TwoOptStarSweep, AppliesTheMovesOfThePlainSweepInTheSameOrder) {
-  const Case c = GetParam();
-  Rng rng(57 + static_cast<Seed>(c.targets * 10 + c.uavs) + (c.asymmetric ? 1000 : 0) + (c.closed ? 7 : 0) +
+constexpr int kNeighbours = 6;
+
+// On random plans of case `c`: the local search's sweep of `neighbourhood` and `plain_sweep` leave
+// the same routes with the same lengths, and the sweep says "changed" exactly when they moved.
+// Counts the plans changed and the routes left empty.
+template <class PlainSweep>
+void compare_with_plain_sweep(const Case& c, Seed seed, Neighbourhood neighbourhood, PlainSweep plain_sweep,
+                              int& changed_plans, int& emptied_routes) {
+  Rng rng(seed + static_cast<Seed>(c.targets * 10 + c.uavs) + (c.asymmetric ? 1000 : 0) + (c.closed ? 7 : 0) +
           (c.binding_range ? 300 : 0));
-  int changed_plans = 0;
-  int emptied_routes = 0;
   for (int trial = 0; trial < 20; ++trial) {
     const Instance loose = random_unit_score_instance(rng, c.targets, c.closed, c.asymmetric, c.uavs);
     const std::vector<std::vector<NodeIndex>> routes = random_routes(loose, c.uavs, rng);
@@ -91,28 +126,46 @@ TEST_P(TwoOptStarSweep, AppliesTheMovesOfThePlainSweepInTheSameOrder) {
 
     Plan swept = start;
     Plan plain = start;
-    const bool changed = LocalSearch(instance, 6).improve(swept, Neighbourhood::two_opt_star);
-    plain_two_opt_star(plain);
+    const bool changed = LocalSearch(instance, kNeighbours).improve(swept, neighbourhood);
+    plain_sweep(plain);
     bool plain_changed = false;
     for (int r = 0; r < c.uavs; ++r) {
-      EXPECT_EQ(swept.route(r), plain.route(r)) << "route " << r << ", trial " << trial;
-      EXPECT_EQ(swept.length(r), plain.length(r)) << "route " << r << ", trial " << trial;
+      EXPECT_EQ(swept.route(r), plain.route(r)) << name(neighbourhood) << ", route " << r << ", trial " << trial;
+      EXPECT_EQ(swept.length(r), plain.length(r)) << name(neighbourhood) << ", route " << r << ", trial " << trial;
       plain_changed |= plain.route(r) != start.route(r);
       if (plain.route_size(r) == 0 && start.route_size(r) > 0) ++emptied_routes;
     }
-    EXPECT_EQ(changed, plain_changed) << "trial " << trial;
+    EXPECT_EQ(changed, plain_changed) << name(neighbourhood) << ", trial " << trial;
     changed_plans += changed ? 1 : 0;
     ClaimedSolution claimed;
     for (int r = 0; r < c.uavs; ++r) claimed.routes.push_back(swept.route(r));
-    EXPECT_TRUE(validate_solution(instance, claimed).ok()) << "trial " << trial;
+    EXPECT_TRUE(validate_solution(instance, claimed).ok()) << name(neighbourhood) << ", trial " << trial;
   }
+}
+
+TEST_P(InterRouteSweeps, TwoOptStarAppliesTheMovesOfThePlainSweepInTheSameOrder) {
+  const Case c = GetParam();
+  int changed_plans = 0;
+  int emptied_routes = 0;
+  compare_with_plain_sweep(c, 57, Neighbourhood::two_opt_star, plain_two_opt_star, changed_plans, emptied_routes);
   EXPECT_GT(changed_plans, 0) << "the sweeps never moved anything: the comparison proves nothing";
   if (!c.closed && !c.binding_range) {
     EXPECT_GT(emptied_routes, 0) << "no swap left a route empty: the unscreened cut pairs were not exercised";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(RandomPlans, TwoOptStarSweep,
+TEST_P(InterRouteSweeps, ExchangeAppliesTheMovesOfThePlainSweepInTheSameOrder) {
+  const Case c = GetParam();
+  int changed_plans = 0;
+  int emptied_routes = 0;
+  compare_with_plain_sweep(
+      c, 91, Neighbourhood::exchange,
+      [](Plan& plan) { plain_exchange(plan, nearest_targets(plan.instance(), kNeighbours)); }, changed_plans,
+      emptied_routes);
+  EXPECT_GT(changed_plans, 0) << "the sweeps never moved anything: the comparison proves nothing";
+}
+
+INSTANTIATE_TEST_SUITE_P(RandomPlans, InterRouteSweeps,
                          ::testing::Values(Case{8, 2, true, false, false}, Case{30, 3, false, false, false},
                                            Case{30, 4, false, false, true}, Case{40, 2, true, false, true},
                                            Case{20, 3, false, true, false}, Case{35, 4, true, true, true},
