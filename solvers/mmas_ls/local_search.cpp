@@ -5,6 +5,7 @@
 
 #include "solvers/flat_index.h"
 #include "solvers/mmas_ls/large_instance.h"
+#include "solvers/mmas_ls/route_arrays.h"
 
 namespace uavcover::mmas_ls {
 
@@ -210,35 +211,31 @@ bool LocalSearch::two_opt_star_sweep(Plan& plan) const {
 
 // Every pair of cuts of routes ra and rb once, applying each improving tail swap as it is met.
 //
-// A swap breaks the legs x_a -> y_a and x_b -> y_b at the cuts and flies x_a -> y_b and x_b -> y_a,
-// so its change is the four legs' sum; evaluate() gets the same value from the prefix lengths, up to
-// rounding. Cut pairs whose legs gain no more than the tie tolerance, with a margin far above that
-// rounding, are skipped before evaluate(): the moves applied are unchanged. The two cut pairs that
+// A swap breaks the legs x_a -> y_a and x_b -> y_b at the cuts (read from RouteArrays) and flies
+// x_a -> y_b and x_b -> y_a, so its change is the four legs' sum; evaluate() gets the same value
+// from the prefix lengths, up to rounding. Cut pairs whose legs gain no more than the tie
+// tolerance, with a margin far above that rounding, are skipped before evaluate(): the moves
+// applied are unchanged. The two cut pairs that
 // leave route a or b without targets are always evaluated (that route's length becomes 0, not
 // d(start, end)).
 bool LocalSearch::two_opt_star_pair(Plan& plan, int ra, int rb) const {
   if (screen_unrouted_) return two_opt_star_near(plan, ra, rb);
   const Distance skip_above = -kDistanceTieTolerance + kScreenMargin * (1.0 + plan.length(ra) + plan.length(rb));
-  thread_local std::vector<Distance> legs_b;  // legs_b[ib]: the leg that cut ib of route b breaks
-  const auto load_legs_b = [&] {
-    legs_b.resize(static_cast<std::size_t>(plan.route_size(rb)) + 1);
-    for (int ib = 0; ib <= plan.route_size(rb); ++ib) {
-      legs_b[static_cast<std::size_t>(ib)] = plan.d(plan.node_before(rb, ib), plan.node_at_or_end(rb, ib));
-    }
-  };
-  load_legs_b();
+  // Per thread: one LocalSearch serves every job.
+  thread_local RouteArrays route_a;
+  thread_local RouteArrays route_b;
+  route_a.load(plan, ra);
+  route_b.load(plan, rb);
   bool changed = false;
   for (int ia = 0; ia <= plan.route_size(ra); ++ia) {
     if (out_of_time()) return changed;
-    NodeIndex xa = plan.node_before(ra, ia);
-    NodeIndex ya = plan.node_at_or_end(ra, ia);
-    Distance leg_a = plan.d(xa, ya);
     for (int ib = 0; ib <= plan.route_size(rb); ++ib) {
       const bool empties_a_or_b = (ia == 0 && ib == plan.route_size(rb)) || (ib == 0 && ia == plan.route_size(ra));
       if (!empties_a_or_b) {
-        const NodeIndex xb = plan.node_before(rb, ib);
-        const NodeIndex yb = plan.node_at_or_end(rb, ib);
-        const Distance legs_change = plan.d(xa, yb) + plan.d(xb, ya) - leg_a - legs_b[static_cast<std::size_t>(ib)];
+        const auto a = static_cast<std::size_t>(ia);
+        const auto b = static_cast<std::size_t>(ib);
+        const Distance legs_change = plan.d(route_a.path[a], route_b.path[b + 1]) +
+                                     plan.d(route_b.path[b], route_a.path[a + 1]) - route_a.leg[a] - route_b.leg[b];
         if (legs_change >= skip_above) continue;
       }
       const TwoOptStar::Move move{ra, ia, rb, ib};
@@ -246,10 +243,8 @@ bool LocalSearch::two_opt_star_pair(Plan& plan, int ra, int rb) const {
       if (delta && improves(*delta)) {
         two_opt_star_.apply(plan, move);
         changed = true;
-        load_legs_b();
-        xa = plan.node_before(ra, ia);
-        ya = plan.node_at_or_end(ra, ia);
-        leg_a = plan.d(xa, ya);
+        route_a.load(plan, ra);
+        route_b.load(plan, rb);
       }
     }
   }

@@ -2,25 +2,10 @@
 
 #include <vector>
 
+#include "solvers/mmas_ls/route_arrays.h"
+
 namespace uavcover::mmas_ls {
 namespace {
-
-// Route r with both depots (path[g] and path[g + 1] are the ends of gap g) and each gap's length
-// (leg[g]): the sweeps below read a gap's ends and length from these instead of the depot tests of
-// node_before / node_at_or_end and a distance lookup. Reloaded after every applied move.
-struct RouteArrays {
-  std::vector<NodeIndex> path;
-  std::vector<Distance> leg;
-
-  void load(const Plan& plan, int r) {
-    const auto& targets = plan.route(r);
-    path.assign(1, Instance::start_depot());
-    path.insert(path.end(), targets.begin(), targets.end());
-    path.push_back(plan.instance().end_depot());
-    leg.resize(path.size() - 1);
-    for (std::size_t g = 0; g + 1 < path.size(); ++g) leg[g] = plan.d(path[g], path[g + 1]);
-  }
-};
 
 // d(from, to) from `from`'s table row (Instance::distance_row) when the table is kept.
 Distance from_row(const Plan& plan, const Distance* row, NodeIndex from, NodeIndex to) {
