@@ -61,12 +61,23 @@ bool LocalSearch::improve(Plan& plan, Neighbourhood neighbourhood) const {
 }
 
 bool LocalSearch::shorten(Plan& plan) const {
+  ShortenMemo memo;
+  return shorten(plan, memo);
+}
+
+bool LocalSearch::shorten(Plan& plan, ShortenMemo& memo) const {
   // Routes (and pairs of routes) that were at a local optimum at some version stay there until
   // they change: remember the versions and skip them. Relocate and exchange are not skipped: their
   // moves are O(1) to evaluate, about what checking the stamps of a target's neighbours would cost.
   const int routes = plan.num_routes();
   constexpr auto kNever = ~0ULL;
-  std::vector<unsigned long long> intra_done(static_cast<std::size_t>(routes), kNever);
+  // A route's version after route_shortening_.shorten, which stops at a fixed point: the same
+  // call on the same version changes nothing.
+  memo.intra_done.resize(static_cast<std::size_t>(routes), kNever);
+  // The versions of a pair at which a 2-opt* pass applied nothing. A pass that applied a move is
+  // not a fixed point (it does not scan again), so within this call its pair waits for either
+  // route to change (pair_done, as the search has always done), and in a later call it is tried.
+  memo.pair_idle.resize(flat_size(routes, routes), {kNever, kNever});
   std::vector<std::pair<unsigned long long, unsigned long long>> pair_done(flat_size(routes, routes),
                                                                             {kNever, kNever});
   bool changed = false;
@@ -74,9 +85,9 @@ bool LocalSearch::shorten(Plan& plan) const {
     if (out_of_time()) return changed;
     bool round = false;
     for (int r = 0; r < routes; ++r) {
-      if (intra_done[static_cast<std::size_t>(r)] == plan.version(r)) continue;
+      if (memo.intra_done[static_cast<std::size_t>(r)] == plan.version(r)) continue;
       round |= route_shortening_.shorten(plan, r);
-      intra_done[static_cast<std::size_t>(r)] = plan.version(r);
+      if (!out_of_time()) memo.intra_done[static_cast<std::size_t>(r)] = plan.version(r);
     }
     if (routes > 1) {
       round |= relocate_sweep(plan);
@@ -84,10 +95,13 @@ bool LocalSearch::shorten(Plan& plan) const {
       for (int ra = 0; ra < routes; ++ra) {
         if (out_of_time()) return changed;
         for (int rb = ra + 1; rb < routes; ++rb) {
-          auto& done = pair_done[flat_index(ra, rb, routes)];
-          if (done == std::pair{plan.version(ra), plan.version(rb)}) continue;
-          round |= two_opt_star_pair(plan, ra, rb);
-          done = {plan.version(ra), plan.version(rb)};
+          const std::size_t pair = flat_index(ra, rb, routes);
+          const std::pair versions{plan.version(ra), plan.version(rb)};
+          if (pair_done[pair] == versions || memo.pair_idle[pair] == versions) continue;
+          const bool moved = two_opt_star_pair(plan, ra, rb);
+          round |= moved;
+          pair_done[pair] = {plan.version(ra), plan.version(rb)};
+          if (!moved && !out_of_time()) memo.pair_idle[pair] = versions;
         }
       }
     }
@@ -97,8 +111,11 @@ bool LocalSearch::shorten(Plan& plan) const {
 }
 
 void LocalSearch::run(Plan& plan) const {
+  // Within one run the plan changes only through moves, which bump route versions: what shorten()
+  // learnt about a version holds for the rest of the run.
+  ShortenMemo memo;
   while (true) {
-    shorten(plan);
+    shorten(plan, memo);
     if (plan.unrouted().empty() || out_of_time()) return;
     if (insert_sweep(plan)) continue;
     if (ejection_insert_sweep(plan)) continue;

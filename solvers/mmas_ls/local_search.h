@@ -8,6 +8,8 @@
 // score (Insert, EjectionInsert, Replace, DropAndFill, InsertAndShorten); repeat while anything
 // improves.
 #include <array>
+#include <utility>
+#include <vector>
 
 #include "solvers/deadline.h"
 #include "solvers/mmas_ls/neighbours.h"
@@ -64,6 +66,12 @@ class LocalSearch {
   UnroutedScreen screen(const Plan& plan) const;
 
  private:
+  // What shorten() knows about the route versions of one plan (see shorten's comments).
+  struct ShortenMemo {
+    std::vector<unsigned long long> intra_done;
+    std::vector<std::pair<unsigned long long, unsigned long long>> pair_idle;
+  };
+  bool shorten(Plan& plan, ShortenMemo& memo) const;
   bool out_of_time() const { return deadline_ != nullptr && deadline_->expired(); }
   // The sweeps (local_search.cpp: shortening; score_sweeps.cpp: raising the score).
   bool relocate_sweep(Plan& plan) const;

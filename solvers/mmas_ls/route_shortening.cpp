@@ -1,5 +1,6 @@
 #include "solvers/mmas_ls/route_shortening.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "solvers/mmas_ls/route_arrays.h"
@@ -12,6 +13,63 @@ Distance from_row(const Plan& plan, const Distance* row, NodeIndex from, NodeInd
   return row != nullptr ? row[to] : plan.d(from, to);
 }
 
+// Which legs of route r (gap g: path[g] -> path[g + 1]) the route already had, in this direction,
+// when it was last certified a local optimum of both sweeps (Plan::shortened). On symmetric
+// distances a move's change depends only on its end nodes, and each sweep computes it from them
+// in a fixed order. So a 2-opt reversal that breaks two such legs (their targets still in the
+// certified order), or an Or-opt move whose segment, its two legs and the gap were all there, was
+// on offer at the certificate with the same change, bit for bit, and was turned down: it is
+// skipped. The first improving move of a sweep, and so the run, stays the same.
+struct CertifiedLegs {
+  std::vector<char> old;      // per gap
+  std::vector<int> next_new;  // per gap g: the first gap >= g that is not old (size + 1 if none)
+  bool in_order = true;       // the certified targets on the route are in their certified order
+
+  void load(const Plan& plan, int r, const RouteArrays& route) {
+    // Per thread, indexed by node: the certified successor and position, valid where stamped.
+    thread_local std::vector<unsigned> stamp;
+    thread_local std::vector<NodeIndex> after;
+    thread_local std::vector<int> position;
+    thread_local unsigned generation = 0;
+    const int size = static_cast<int>(route.path.size()) - 2;
+    const std::vector<NodeIndex>& certified = plan.shortened(r);
+    old.assign(static_cast<std::size_t>(size) + 1, 0);
+    next_new.resize(static_cast<std::size_t>(size) + 2);
+    in_order = true;
+    if (!certified.empty() && size > 0) {
+      const auto nodes = static_cast<std::size_t>(plan.instance().num_nodes());
+      if (stamp.size() < nodes || ++generation == 0) {
+        stamp.assign(std::max(stamp.size(), nodes), 0);
+        after.resize(stamp.size());
+        position.resize(stamp.size());
+        generation = 1;
+      }
+      constexpr NodeIndex kEnd = -1;
+      for (std::size_t k = 0; k < certified.size(); ++k) {
+        const auto x = static_cast<std::size_t>(certified[k]);
+        stamp[x] = generation;
+        after[x] = k + 1 < certified.size() ? certified[k + 1] : kEnd;
+        position[x] = static_cast<int>(k);
+      }
+      old[0] = certified.front() == route.path[1] ? 1 : 0;
+      int previous = -1;
+      for (int g = 1; g <= size; ++g) {
+        const auto x = static_cast<std::size_t>(route.path[static_cast<std::size_t>(g)]);
+        if (stamp[x] != generation) continue;
+        const NodeIndex expected = g == size ? kEnd : route.path[static_cast<std::size_t>(g) + 1];
+        old[static_cast<std::size_t>(g)] = after[x] == expected ? 1 : 0;
+        if (position[x] < previous) in_order = false;
+        previous = position[x];
+      }
+    }
+    next_new[static_cast<std::size_t>(size) + 1] = size + 1;
+    for (int g = size; g >= 0; --g) {
+      const auto k = static_cast<std::size_t>(g);
+      next_new[k] = old[k] != 0 ? next_new[k + 1] : g;
+    }
+  }
+};
+
 }  // namespace
 
 bool RouteShortening::two_opt(Plan& plan, int r) const {
@@ -20,7 +78,13 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
   // removes, and evaluate() (the same arithmetic, plus the range check) runs only for those that
   // shorten the route. Per thread: one LocalSearch serves every job.
   thread_local RouteArrays route;
-  route.load(plan, r);
+  thread_local CertifiedLegs known;
+  const bool use_certificate = certifies();
+  const auto reload = [&] {
+    route.load(plan, r);
+    if (use_certificate) known.load(plan, r, route);
+  };
+  reload();
   bool changed = false;
   bool again = true;
   while (again) {
@@ -36,6 +100,11 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
       const Distance* from_a = plan.instance().distance_row(a);
       for (int j = i + 1; j < size; ++j) {
         if (symmetric_) {
+          // Leg i was there at the certificate: only reversals that break a new leg j + 1.
+          if (use_certificate && known.in_order && known.old[static_cast<std::size_t>(i)] != 0) {
+            j = known.next_new[static_cast<std::size_t>(j) + 1] - 1;
+            if (j >= size) break;
+          }
           const NodeIndex b = nodes[j + 1];
           const NodeIndex q = nodes[j + 2];
           const Distance change = from_row(plan, from_p, p, b) + from_row(plan, from_a, a, q) - legs[i] - legs[j + 1];
@@ -45,7 +114,7 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
         const auto delta = two_opt_.evaluate(plan, move);
         if (delta && improves(*delta)) {
           two_opt_.apply(plan, move);
-          route.load(plan, r);
+          reload();
           nodes = route.path.data();
           legs = route.leg.data();
           a = nodes[i + 1];  // the old last of the reversed stretch
@@ -103,8 +172,14 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
   // The gap scan below is the local search's hottest loop (half of its CPU on routes of 50
   // targets). Per thread: one LocalSearch serves every job.
   thread_local RouteArrays route;
+  thread_local CertifiedLegs known;
   thread_local std::vector<int> near_gaps;
-  route.load(plan, r);
+  const bool use_certificate = certifies();
+  const auto reload = [&] {
+    route.load(plan, r);
+    if (use_certificate) known.load(plan, r, route);
+  };
+  reload();
   bool changed = false;
   bool again = true;
   while (again) {
@@ -144,8 +219,14 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
         const Distance* from_last = plan.instance().distance_row(last_node);
         const auto d_first = [&](NodeIndex x) { return from_row(plan, from_first, first_node, x); };
         const auto d_last = [&](NodeIndex x) { return from_row(plan, from_last, last_node, x); };
+        // The segment and its two legs were there at the certificate: only gaps at new legs.
+        const bool old_segment = use_certificate && known.next_new[static_cast<std::size_t>(i)] > last + 1;
         bool moved = false;
         for (int c = 0; c < count && !moved; ++c) {
+          if (old_segment) {
+            c = known.next_new[static_cast<std::size_t>(c)];
+            if (c >= count) break;
+          }
           const int gap = near_ == nullptr ? c : near_gaps[static_cast<std::size_t>(c)];
           if (gap < 0 || gap > size || (gap >= i && gap <= i + length)) continue;
           const NodeIndex a = nodes[gap];
@@ -160,7 +241,7 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
             const auto delta = or_opt_.evaluate(plan, move);
             if (delta && improves(*delta)) {
               or_opt_.apply(plan, move);
-              route.load(plan, r);
+              reload();
               changed = again = moved = true;
               break;
             }
@@ -176,6 +257,8 @@ bool RouteShortening::shorten(Plan& plan, int r) const {
   bool changed = false;
   // Not ||: Or-opt runs after every 2-opt sweep, as the search has always done.
   while (two_opt(plan, r) | or_opt(plan, r)) changed = true;
+  // Both sweeps just found nothing on this route, unless they were cut short.
+  if (certifies() && !out_of_time()) plan.mark_shortened(r);
   return changed;
 }
 

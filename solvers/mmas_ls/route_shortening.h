@@ -25,11 +25,14 @@ class RouteShortening {
   bool two_opt(Plan& plan, int r) const;
   // First-improvement Or-opt (segments of 1..3, both orientations) on route r, likewise.
   bool or_opt(Plan& plan, int r) const;
-  // Both in turn until neither changes route r.
+  // Both in turn until neither changes route r; then marks the route shortened (certified).
   bool shorten(Plan& plan, int r) const;
 
  private:
   bool out_of_time() const { return deadline_ != nullptr && deadline_->expired(); }
+  // shorten() certifies routes (Plan::mark_shortened) and the full sweeps skip the moves a
+  // certificate has turned down: symmetric distances, no granular lists.
+  bool certifies() const { return symmetric_ && near_ == nullptr; }
   bool two_opt_near(Plan& plan, int r) const;
   bool symmetric_;
   TwoOpt two_opt_;

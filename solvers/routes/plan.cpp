@@ -18,6 +18,7 @@ Plan::Plan(const Instance& instance)
       routes_(static_cast<std::size_t>(instance.uavs())),
       lengths_(static_cast<std::size_t>(instance.uavs()), 0.0),
       versions_(static_cast<std::size_t>(instance.uavs()), 0),
+      shortened_(static_cast<std::size_t>(instance.uavs())),
       prefixes_(static_cast<std::size_t>(instance.uavs())),
       route_of_(static_cast<std::size_t>(instance.num_nodes()), -1),
       position_of_(static_cast<std::size_t>(instance.num_nodes()), -1),

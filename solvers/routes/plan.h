@@ -79,6 +79,12 @@ class Plan {
   // Bumped by every edit of route r: lets the local search skip routes it has already optimised,
   // and tells the insertion cache which entries are stale.
   unsigned long long version(int r) const { return versions_[static_cast<std::size_t>(r)]; }
+  // Route r's targets when a sweep last certified it a local optimum of its intra-route moves
+  // (mark_shortened; empty when never). Copied with the plan, so a copy edited by a few moves
+  // still knows which of its legs were there (mmas_ls/route_shortening.cpp skips moves that break
+  // only those).
+  const std::vector<NodeIndex>& shortened(int r) const { return shortened_[static_cast<std::size_t>(r)]; }
+  void mark_shortened(int r) { shortened_[static_cast<std::size_t>(r)] = route(r); }
 
   Score score() const { return score_; }
   Distance total_distance() const;
@@ -112,6 +118,7 @@ class Plan {
   std::vector<std::vector<NodeIndex>> routes_;
   std::vector<Distance> lengths_;
   std::vector<unsigned long long> versions_;
+  std::vector<std::vector<NodeIndex>> shortened_;
   std::vector<std::vector<Distance>> prefixes_;  // per route: start -> each target, along the route
   std::vector<int> route_of_;
   std::vector<int> position_of_;

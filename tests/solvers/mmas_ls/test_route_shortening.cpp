@@ -144,6 +144,73 @@ TEST_P(RouteShorteningSweeps, ApplyTheMovesOfThePlainSweepsInTheSameOrder) {
   EXPECT_GT(changed_routes, 0) << "the sweeps never moved anything: the comparison proves nothing";
 }
 
+// A few edits of the kinds the local search makes between two shortenings of a route: targets put
+// in and taken out, a stretch reversed, a block moved elsewhere (which breaks the certified order).
+void edit_route(Plan& plan, Rng& rng) {
+  const int edits = 1 + static_cast<int>(rng.below(3));
+  for (int e = 0; e < edits; ++e) {
+    const int size = plan.route_size(0);
+    const auto kind = rng.below(4);
+    if (kind == 0 && !plan.unrouted().empty()) {
+      const NodeIndex node = plan.unrouted()[rng.below(plan.unrouted().size())];
+      plan.insert(0, static_cast<int>(rng.below(static_cast<std::size_t>(size) + 1)), node);
+    } else if (kind == 1 && size > 1) {
+      plan.erase(0, static_cast<int>(rng.below(static_cast<std::size_t>(size))));
+    } else if (kind == 2 && size > 2) {
+      const int first = static_cast<int>(rng.below(static_cast<std::size_t>(size) - 1));
+      plan.reverse(0, first, first + 1 + static_cast<int>(rng.below(static_cast<std::size_t>(size - first - 1))));
+    } else if (size > 4) {
+      std::vector<NodeIndex> targets = plan.route(0);
+      const auto cut = static_cast<std::ptrdiff_t>(1 + rng.below(static_cast<std::size_t>(size) - 1));
+      std::rotate(targets.begin(), targets.begin() + cut, targets.end());
+      plan.assign(0, std::move(targets));
+    }
+  }
+}
+
+// shorten() certifies the route it leaves (Plan::shortened), and the next shortening of an edited
+// copy skips the moves that break only certified legs. It must end where the same shortening of an
+// uncertified copy (the same route, rebuilt from its solution) ends: same route, same length, same
+// answer. Chained: each round starts from the last round's certified result.
+TEST_P(RouteShorteningSweeps, CertifiedRoutesShortenAsUncertifiedOnes) {
+  const Case c = GetParam();
+  Rng rng(77 + static_cast<Seed>(c.targets) + (c.asymmetric ? 1000 : 0) + (c.closed ? 7 : 0));
+  int changed_routes = 0;
+  int certified_starts = 0;
+  for (int trial = 0; trial < 6; ++trial) {
+    const Instance instance = random_unit_score_instance(rng, c.targets, c.closed, c.asymmetric);
+    const RouteShortening shortening(symmetric_distances(instance), nullptr);
+    Plan plan = random_route(instance, rng);
+    // Leave some targets off the route, for the edits to put in.
+    for (int k = 0; k < c.targets / 4 && plan.route_size(0) > 1; ++k) {
+      plan.erase(0, static_cast<int>(rng.below(static_cast<std::size_t>(plan.route_size(0)))));
+    }
+    shortening.shorten(plan, 0);
+    if (symmetric_distances(instance)) {
+      EXPECT_EQ(plan.shortened(0), plan.route(0)) << "shorten() certifies the route it leaves";
+    } else {
+      EXPECT_TRUE(plan.shortened(0).empty()) << "no certificate on asymmetric distances";
+    }
+    for (int round = 0; round < 8; ++round) {
+      edit_route(plan, rng);
+      Plan uncertified = Plan::from_solution(instance, plan.to_solution());
+      ASSERT_TRUE(uncertified.shortened(0).empty());
+      ASSERT_EQ(uncertified.route(0), plan.route(0));
+      certified_starts += plan.shortened(0).empty() ? 0 : 1;
+      const bool changed = shortening.shorten(plan, 0);
+      const bool plain_changed = shortening.shorten(uncertified, 0);
+      EXPECT_EQ(plan.route(0), uncertified.route(0)) << "trial " << trial << ", round " << round;
+      EXPECT_EQ(plan.length(0), uncertified.length(0)) << "trial " << trial << ", round " << round;
+      EXPECT_EQ(changed, plain_changed) << "trial " << trial << ", round " << round;
+      changed_routes += changed ? 1 : 0;
+    }
+  }
+  EXPECT_GT(changed_routes, 0) << "the edits never left anything to shorten: the comparison proves nothing";
+  if (!c.asymmetric) {
+    EXPECT_GT(certified_starts, 0);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(RandomRoutes, RouteShorteningSweeps,
                          ::testing::Values(Case{3, false, false}, Case{9, true, false}, Case{30, false, false},
                                            Case{60, true, false}, Case{12, false, true}, Case{45, true, true}));
