@@ -70,6 +70,16 @@ struct CertifiedLegs {
   }
 };
 
+// The arrays both sweeps read route r from, and (when the sweeps use certificates) its old legs.
+struct SweptRoute : RouteArrays {
+  CertifiedLegs known;
+
+  void load(const Plan& plan, int r, bool use_certificate) {
+    RouteArrays::load(plan, r);
+    if (use_certificate) known.load(plan, r, *this);
+  }
+};
+
 }  // namespace
 
 bool RouteShortening::two_opt(Plan& plan, int r) const {
@@ -77,14 +87,9 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
   // On symmetric distances each reversal is screened with two lookups and the two legs it
   // removes, and evaluate() (the same arithmetic, plus the range check) runs only for those that
   // shorten the route. Per thread: one LocalSearch serves every job.
-  thread_local RouteArrays route;
-  thread_local CertifiedLegs known;
+  thread_local SweptRoute route;
   const bool use_certificate = certifies();
-  const auto reload = [&] {
-    route.load(plan, r);
-    if (use_certificate) known.load(plan, r, route);
-  };
-  reload();
+  route.load(plan, r, use_certificate);
   bool changed = false;
   bool again = true;
   while (again) {
@@ -101,8 +106,8 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
       for (int j = i + 1; j < size; ++j) {
         if (symmetric_) {
           // Leg i was there at the certificate: only reversals that break a new leg j + 1.
-          if (use_certificate && known.in_order && known.old[static_cast<std::size_t>(i)] != 0) {
-            j = known.next_new[static_cast<std::size_t>(j) + 1] - 1;
+          if (use_certificate && route.known.in_order && route.known.old[static_cast<std::size_t>(i)] != 0) {
+            j = route.known.next_new[static_cast<std::size_t>(j) + 1] - 1;
             if (j >= size) break;
           }
           const NodeIndex b = nodes[j + 1];
@@ -114,7 +119,7 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
         const auto delta = two_opt_.evaluate(plan, move);
         if (delta && improves(*delta)) {
           two_opt_.apply(plan, move);
-          reload();
+          route.load(plan, r, use_certificate);
           nodes = route.path.data();
           legs = route.leg.data();
           a = nodes[i + 1];  // the old last of the reversed stretch
@@ -171,15 +176,10 @@ bool RouteShortening::two_opt_near(Plan& plan, int r) const {
 bool RouteShortening::or_opt(Plan& plan, int r) const {
   // The gap scan below is the local search's hottest loop (half of its CPU on routes of 50
   // targets). Per thread: one LocalSearch serves every job.
-  thread_local RouteArrays route;
-  thread_local CertifiedLegs known;
+  thread_local SweptRoute route;
   thread_local std::vector<int> near_gaps;
   const bool use_certificate = certifies();
-  const auto reload = [&] {
-    route.load(plan, r);
-    if (use_certificate) known.load(plan, r, route);
-  };
-  reload();
+  route.load(plan, r, use_certificate);
   bool changed = false;
   bool again = true;
   while (again) {
@@ -220,11 +220,11 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
         const auto d_first = [&](NodeIndex x) { return from_row(plan, from_first, first_node, x); };
         const auto d_last = [&](NodeIndex x) { return from_row(plan, from_last, last_node, x); };
         // The segment and its two legs were there at the certificate: only gaps at new legs.
-        const bool old_segment = use_certificate && known.next_new[static_cast<std::size_t>(i)] > last + 1;
+        const bool old_segment = use_certificate && route.known.next_new[static_cast<std::size_t>(i)] > last + 1;
         bool moved = false;
         for (int c = 0; c < count && !moved; ++c) {
           if (old_segment) {
-            c = known.next_new[static_cast<std::size_t>(c)];
+            c = route.known.next_new[static_cast<std::size_t>(c)];
             if (c >= count) break;
           }
           const int gap = near_ == nullptr ? c : near_gaps[static_cast<std::size_t>(c)];
@@ -241,7 +241,7 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
             const auto delta = or_opt_.evaluate(plan, move);
             if (delta && improves(*delta)) {
               or_opt_.apply(plan, move);
-              reload();
+              route.load(plan, r, use_certificate);
               changed = again = moved = true;
               break;
             }
