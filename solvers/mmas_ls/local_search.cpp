@@ -128,18 +128,25 @@ void LocalSearch::run(Plan& plan) const {
 
 namespace {
 // Offers every routed target to `try_target` (which applies at most one move for it and says
-// whether it did), pass after pass until a whole pass applies nothing; true when anything was
-// applied. Returns between two targets once `out_of_time()`.
+// whether it did), pass after pass in the same order until the targets have all been offered
+// without a move in between; true when anything was applied. Returns between two targets once
+// `out_of_time()`.
+//
+// Ending there rather than at the end of a whole pass without a move only drops tries that would
+// repeat: the targets after the last move have already found nothing on that same plan.
 template <class OutOfTime, class TryTarget>
 bool sweep_routed_targets(const Plan& plan, OutOfTime out_of_time, TryTarget try_target) {
+  const std::vector<NodeIndex>& order = plan.reachable();  // fixed: moves change no target's reach
   bool changed = false;
-  bool again = true;
-  while (again) {
-    again = false;
-    for (NodeIndex u : plan.reachable()) {
-      if (out_of_time()) return changed;
-      if (!plan.is_routed(u)) continue;
-      if (try_target(u)) changed = again = true;
+  std::size_t since_move = 0;
+  for (std::size_t k = 0; since_move < order.size(); k = k + 1 == order.size() ? 0 : k + 1) {
+    if (out_of_time()) return changed;
+    const NodeIndex u = order[k];
+    if (plan.is_routed(u) && try_target(u)) {
+      changed = true;
+      since_move = 0;
+    } else {
+      ++since_move;
     }
   }
   return changed;

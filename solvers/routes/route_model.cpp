@@ -247,6 +247,7 @@ RouteModel::Packing RouteModel::pack(const PackOptions& options, const Deadline&
   lp.messageHandler()->setLogLevel(0);
   rows.load_into(lp, columns, lower.data(), upper.data(), cost.data());
   for (int r = 0; r < routes; ++r) lp.setInteger(r);
+  if (options.keep_lp_arrays) lp.getModelPtr()->setPersistenceFlag(1);
 
   CbcRun run(lp, deadline, options.cbc);
   if (options.start) {

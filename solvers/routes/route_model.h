@@ -115,6 +115,12 @@ class RouteModel {
     // when the deadline comes first. Off, CBC solves the root itself inside the search; the two
     // can end at different optimal vertices, so each caller keeps the way it was measured with.
     bool root_first = false;
+    // Clp's persistence flag 1 on the LP: of it, CBC's copy keeps the factorization's part, whose
+    // work arrays are then reused from one factorization to the next (reallocated only to grow)
+    // instead of freed and allocated at every node. Measured on the route pool's models
+    // (docs/mmas-ls.md). Not OsiClp's special option 1 (keep work regions): faster still, but it
+    // changes CBC's trees and aborts in OsiClpSolverInterface::crunch on small models.
+    bool keep_lp_arrays = false;
   };
   enum class PackStatus {
     optimal,     // `chosen` is an optimal packing

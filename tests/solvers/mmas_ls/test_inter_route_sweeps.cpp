@@ -1,8 +1,10 @@
 // The local search's inter-route sweeps screen moves before evaluate() sees them: 2-opt* skips
 // the cut pairs whose four legs show no gain, exchange the swaps whose change (evaluate()'s
-// arithmetic, the target's own legs read once) shows none. Each must apply the same moves, in the
-// same order, as the plain sweep that evaluates every move (written out here): a run of mmas-ls
-// stays bit for bit what it was. Checked on random plans over points and asymmetric matrices, on
+// arithmetic, the target's own legs read once) shows none, relocate the gaps whose insertion cost
+// less the target's removal gain is no gain. Relocate and exchange also stop once every target has been offered since the last
+// move, not at the end of a pass without one. Each must apply the same moves, in the same order,
+// as the plain sweep that evaluates every move, pass after pass (written out here): a run of
+// mmas-ls stays bit for bit what it was. Checked on random plans over points and asymmetric matrices, on
 // closed tours and on open ones (where a route left with no targets also saves d(start, end)),
 // with loose and binding ranges.
 #include <gtest/gtest.h>
@@ -15,6 +17,7 @@
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/neighbours.h"
 #include "solvers/mmas_ls/operators/exchange.h"
+#include "solvers/mmas_ls/operators/relocate.h"
 #include "solvers/mmas_ls/operators/two_opt_star.h"
 #include "solvers/routes/plan.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
@@ -75,6 +78,37 @@ void plain_exchange(Plan& plan, const NearestTargetLists& neighbours) {
           }
         }
       }
+    }
+  }
+}
+
+// The plain relocate sweep: each routed target, in the plan's reachable order, moves to the first
+// gap beside one of its nearest targets on another route (before it, then after it) that
+// improves, else into the first empty route that does; pass after pass until one applies nothing.
+void plain_relocate(Plan& plan, const NearestTargetLists& neighbours) {
+  const Relocate relocate;
+  const auto try_move = [&](NodeIndex u, int rb, int gap) {
+    const Relocate::Move move{plan.route_of(u), plan.position_of(u), rb, gap};
+    const auto delta = relocate.evaluate(plan, move);
+    if (!delta || !improves(*delta)) return false;
+    relocate.apply(plan, move);
+    return true;
+  };
+  bool again = true;
+  while (again) {
+    again = false;
+    for (NodeIndex u : plan.reachable()) {
+      if (!plan.is_routed(u)) continue;
+      bool moved = false;
+      for (NodeIndex v : neighbours[static_cast<std::size_t>(u)]) {
+        const int rb = plan.route_of(v);
+        if (moved || rb < 0 || rb == plan.route_of(u)) continue;
+        moved = try_move(u, rb, plan.position_of(v)) || try_move(u, rb, plan.position_of(v) + 1);
+      }
+      for (int rb = 0; rb < plan.num_routes() && !moved; ++rb) {
+        if (plan.route_size(rb) == 0 && rb != plan.route_of(u)) moved = try_move(u, rb, 0);
+      }
+      again |= moved;
     }
   }
 }
@@ -161,6 +195,17 @@ TEST_P(InterRouteSweeps, ExchangeAppliesTheMovesOfThePlainSweepInTheSameOrder) {
   compare_with_plain_sweep(
       c, 91, Neighbourhood::exchange,
       [](Plan& plan) { plain_exchange(plan, nearest_targets(plan.instance(), kNeighbours)); }, changed_plans,
+      emptied_routes);
+  EXPECT_GT(changed_plans, 0) << "the sweeps never moved anything: the comparison proves nothing";
+}
+
+TEST_P(InterRouteSweeps, RelocateAppliesTheMovesOfThePlainSweepInTheSameOrder) {
+  const Case c = GetParam();
+  int changed_plans = 0;
+  int emptied_routes = 0;
+  compare_with_plain_sweep(
+      c, 23, Neighbourhood::relocate,
+      [](Plan& plan) { plain_relocate(plan, nearest_targets(plan.instance(), kNeighbours)); }, changed_plans,
       emptied_routes);
   EXPECT_GT(changed_plans, 0) << "the sweeps never moved anything: the comparison proves nothing";
 }
