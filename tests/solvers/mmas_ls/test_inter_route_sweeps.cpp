@@ -54,37 +54,43 @@ void plain_two_opt_star(Plan& plan) {
   }
 }
 
-// The plain exchange sweep: each routed target, in the plan's reachable order, swaps with the
-// first route neighbour of one of its nearest targets on another route that improves; pass after
-// pass until one applies nothing.
-void plain_exchange(Plan& plan, const NearestTargetLists& neighbours) {
-  const Exchange exchange;
+// Offers each routed target, in the plan's reachable order, to `try_target` (true when it applied
+// a move), pass after pass until a whole pass applies nothing: the plain sweeps' order.
+template <class TryTarget>
+void pass_until_nothing(Plan& plan, TryTarget try_target) {
   bool again = true;
   while (again) {
     again = false;
     for (NodeIndex u : plan.reachable()) {
-      if (!plan.is_routed(u)) continue;
-      bool moved = false;
-      for (NodeIndex w : neighbours[static_cast<std::size_t>(u)]) {
-        const int rb = plan.route_of(w);
-        if (moved || rb < 0 || rb == plan.route_of(u)) continue;
-        for (int offset : {-1, 1}) {
-          const Exchange::Move move{plan.route_of(u), plan.position_of(u), rb, plan.position_of(w) + offset};
-          const auto delta = exchange.evaluate(plan, move);
-          if (delta && improves(*delta)) {
-            exchange.apply(plan, move);
-            moved = again = true;
-            break;
-          }
-        }
-      }
+      if (plan.is_routed(u) && try_target(u)) again = true;
     }
   }
 }
 
-// The plain relocate sweep: each routed target, in the plan's reachable order, moves to the first
-// gap beside one of its nearest targets on another route (before it, then after it) that
-// improves, else into the first empty route that does; pass after pass until one applies nothing.
+// The plain exchange sweep: each routed target swaps with the first route neighbour of one of its
+// nearest targets on another route that improves.
+void plain_exchange(Plan& plan, const NearestTargetLists& neighbours) {
+  const Exchange exchange;
+  pass_until_nothing(plan, [&](NodeIndex u) {
+    for (NodeIndex w : neighbours[static_cast<std::size_t>(u)]) {
+      const int rb = plan.route_of(w);
+      if (rb < 0 || rb == plan.route_of(u)) continue;
+      for (int offset : {-1, 1}) {
+        const Exchange::Move move{plan.route_of(u), plan.position_of(u), rb, plan.position_of(w) + offset};
+        const auto delta = exchange.evaluate(plan, move);
+        if (delta && improves(*delta)) {
+          exchange.apply(plan, move);
+          return true;
+        }
+      }
+    }
+    return false;
+  });
+}
+
+// The plain relocate sweep: each routed target moves to the first gap beside one of its nearest
+// targets on another route (before it, then after it) that improves, else into the first empty
+// route that does.
 void plain_relocate(Plan& plan, const NearestTargetLists& neighbours) {
   const Relocate relocate;
   const auto try_move = [&](NodeIndex u, int rb, int gap) {
@@ -94,23 +100,17 @@ void plain_relocate(Plan& plan, const NearestTargetLists& neighbours) {
     relocate.apply(plan, move);
     return true;
   };
-  bool again = true;
-  while (again) {
-    again = false;
-    for (NodeIndex u : plan.reachable()) {
-      if (!plan.is_routed(u)) continue;
-      bool moved = false;
-      for (NodeIndex v : neighbours[static_cast<std::size_t>(u)]) {
-        const int rb = plan.route_of(v);
-        if (moved || rb < 0 || rb == plan.route_of(u)) continue;
-        moved = try_move(u, rb, plan.position_of(v)) || try_move(u, rb, plan.position_of(v) + 1);
-      }
-      for (int rb = 0; rb < plan.num_routes() && !moved; ++rb) {
-        if (plan.route_size(rb) == 0 && rb != plan.route_of(u)) moved = try_move(u, rb, 0);
-      }
-      again |= moved;
+  pass_until_nothing(plan, [&](NodeIndex u) {
+    for (NodeIndex v : neighbours[static_cast<std::size_t>(u)]) {
+      const int rb = plan.route_of(v);
+      if (rb < 0 || rb == plan.route_of(u)) continue;
+      if (try_move(u, rb, plan.position_of(v)) || try_move(u, rb, plan.position_of(v) + 1)) return true;
     }
-  }
+    for (int rb = 0; rb < plan.num_routes(); ++rb) {
+      if (plan.route_size(rb) == 0 && rb != plan.route_of(u) && try_move(u, rb, 0)) return true;
+    }
+    return false;
+  });
 }
 
 // Every target, in random order, cut into `uavs` routes at random places (some may be empty).
