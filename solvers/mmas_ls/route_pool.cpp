@@ -125,8 +125,8 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
   // 10 s even at 20 nodes; pseudo-costs from the start keep a node at one LP.
   options.cbc.number_strong = 0;
   options.cbc.number_before_trust = 0;
-  // Each node's LP is a few dual pivots: allocating the factorization's arrays afresh for each
-  // (and faulting their pages in) was a visible share of a recombination.
+  // Each node's LP is a few dual pivots: allocating the factorization's arrays afresh for each was
+  // a visible share of a recombination.
   options.keep_lp_arrays = true;
   options.root_first = true;
   // The incumbent as CBC's first solution, so that the tree is pruned from the start.

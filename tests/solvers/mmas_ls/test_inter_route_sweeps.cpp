@@ -1,12 +1,12 @@
 // The local search's inter-route sweeps screen moves before evaluate() sees them: 2-opt* skips
 // the cut pairs whose four legs show no gain, exchange the swaps whose change (evaluate()'s
 // arithmetic, the target's own legs read once) shows none, relocate the gaps whose insertion cost
-// less the target's removal gain is no gain. Relocate and exchange also stop once every target has been offered since the last
-// move, not at the end of a pass without one. Each must apply the same moves, in the same order,
-// as the plain sweep that evaluates every move, pass after pass (written out here): a run of
-// mmas-ls stays bit for bit what it was. Checked on random plans over points and asymmetric matrices, on
-// closed tours and on open ones (where a route left with no targets also saves d(start, end)),
-// with loose and binding ranges.
+// less the target's removal gain is no gain. Relocate and exchange also stop once every target
+// has been offered since the last move, not at the end of a pass without one. Each must apply the
+// same moves, in the same order, as the plain sweep that evaluates every move, pass after pass
+// (written out here): a run of mmas-ls stays bit for bit what it was. Checked on random plans
+// over points and asymmetric matrices, on closed tours and on open ones (where a route left with
+// no targets also saves d(start, end)), with loose and binding ranges.
 #include <gtest/gtest.h>
 
 #include <algorithm>
