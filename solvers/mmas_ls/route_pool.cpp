@@ -16,6 +16,20 @@ std::vector<NodeIndex> target_set(std::vector<NodeIndex> targets) {
 }
 }  // namespace
 
+RouteModel::PackOptions recombination_pack_options(int max_nodes) {
+  RouteModel::PackOptions options;
+  options.cbc.max_nodes = max_nodes;
+  // No strong branching: its trial LPs are what made a recombination with m = 7 on ch150 cost
+  // 10 s even at 20 nodes; pseudo-costs from the start keep a node at one LP.
+  options.cbc.number_strong = 0;
+  options.cbc.number_before_trust = 0;
+  // Each node's LP is a few dual pivots: allocating the factorization's arrays afresh for each was
+  // a visible share of a recombination.
+  options.keep_lp_arrays = true;
+  options.root_first = true;
+  return options;
+}
+
 RoutePool::RoutePool(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 2)) {}
 
 void RoutePool::add(const Plan& plan) {
@@ -119,16 +133,7 @@ std::optional<Plan> RoutePool::recombine(const Plan& incumbent, const Deadline& 
                     route.length);
   }
 
-  RouteModel::PackOptions options;
-  options.cbc.max_nodes = max_nodes;
-  // No strong branching: its trial LPs are what made a recombination with m = 7 on ch150 cost
-  // 10 s even at 20 nodes; pseudo-costs from the start keep a node at one LP.
-  options.cbc.number_strong = 0;
-  options.cbc.number_before_trust = 0;
-  // Each node's LP is a few dual pivots: allocating the factorization's arrays afresh for each was
-  // a visible share of a recombination.
-  options.keep_lp_arrays = true;
-  options.root_first = true;
+  RouteModel::PackOptions options = recombination_pack_options(max_nodes);
   // The incumbent as CBC's first solution, so that the tree is pruned from the start.
   if (have_start) {
     std::vector<int> start;

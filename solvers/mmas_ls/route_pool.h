@@ -12,10 +12,15 @@
 #include "models/instance.h"
 #include "solvers/deadline.h"
 #include "solvers/routes/plan.h"
+#include "solvers/routes/route_model.h"
 
 namespace uavcover::mmas_ls {
 
 using routes::Plan;
+
+// CBC's settings for one recombination with this node limit (no start: recombine adds the
+// incumbent's routes).
+RouteModel::PackOptions recombination_pack_options(int max_nodes);
 
 class RoutePool {
  public:

@@ -1,9 +1,11 @@
 // The route pool's recombination: what CBC picks is a feasible plan (checked by the independent
 // validator), never worse in score than the incumbent it starts from, shared targets kept once,
-// and the same pool gives the same plan.
+// and the same pool gives the same plan; keeping Clp's factorization arrays between CBC's LPs
+// changes no packing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 #include "models/random.h"
@@ -12,6 +14,7 @@
 #include "solvers/mmas_ls/local_search.h"
 #include "solvers/mmas_ls/route_pool.h"
 #include "solvers/routes/plan.h"
+#include "solvers/routes/route_model.h"
 #include "tests/solvers/mmas_ls/plans.h"
 #include "tests/solvers/mmas_ls/random_instances.h"
 #include "validation/validator.h"
@@ -144,6 +147,73 @@ TEST(RoutePool, RecombinationIsFeasibleNoWorseAndDeterministicOnRandomInstances)
     EXPECT_EQ(again->to_solution().routes.size(), combined->to_solution().routes.size());
     for (int r = 0; r < combined->num_routes(); ++r) EXPECT_EQ(again->route(r), combined->route(r));
   }
+}
+
+// The recombination keeps Clp's factorization arrays between the tree's LPs (keep_lp_arrays) for
+// speed only (benchmarks measure the speed): on random coverage models the size of a
+// recombination's, with its own settings (recombination_pack_options) and a start, the packing,
+// its status, CBC's node count and bound are the same either way, and the proven optimum is
+// reached. (OsiClp's special option 1, tried instead, fails here.)
+TEST(RoutePool, KeepingClpArraysChangesNoPacking) {
+  int searched = 0;
+  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
+    Rng rng(seed);
+    const int targets = 30 + static_cast<int>(rng.below(31));
+    RouteModel::Shape shape;
+    shape.targets = targets;
+    shape.fleet = 2 + static_cast<int>(rng.below(3));
+    shape.target_rows = RouteModel::TargetRows::coverage;
+    for (int t = 0; t < targets; ++t) shape.target_scores.push_back(static_cast<double>(1 + rng.below(10)));
+    shape.length_weight = 1e-4;
+    RouteModel model(shape);
+    const int routes = 150 + static_cast<int>(rng.below(250));
+    for (int r = 0; r < routes; ++r) {
+      std::vector<int> rows;
+      const int size = 3 + static_cast<int>(rng.below(10));
+      while (static_cast<int>(rows.size()) < size) {
+        const int row = static_cast<int>(rng.below(static_cast<std::uint64_t>(targets)));
+        if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
+      }
+      double score = 0.0;
+      for (int row : rows) score += shape.target_scores[static_cast<std::size_t>(row)];
+      model.add_route(rows, score, 10.0 + 40.0 * rng.uniform());
+    }
+    // The coverage objective, maximised: each target's score once, less the weighted lengths.
+    const auto value = [&](const std::vector<int>& chosen) {
+      std::vector<char> covered(static_cast<std::size_t>(targets), 0);
+      double total = 0.0;
+      for (int r : chosen) {
+        total -= shape.length_weight * model.column(r).length;
+        for (int row : model.column(r).rows) covered[static_cast<std::size_t>(row)] = 1;
+      }
+      for (int t = 0; t < targets; ++t) {
+        if (covered[static_cast<std::size_t>(t)] != 0) total += shape.target_scores[static_cast<std::size_t>(t)];
+      }
+      return total;
+    };
+    const std::vector<int> start{0, 1};
+    for (const int nodes : {0, 20, 50, -1}) {
+      RouteModel::PackOptions options = recombination_pack_options(nodes);
+      ASSERT_TRUE(options.keep_lp_arrays);
+      options.start = start;
+      const RouteModel::Packing kept = model.pack(options, Deadline());
+      options.keep_lp_arrays = false;
+      const RouteModel::Packing plain = model.pack(options, Deadline());
+      SCOPED_TRACE(::testing::Message() << "seed " << seed << ", node limit " << nodes);
+      ASSERT_TRUE(kept.has_solution);
+      EXPECT_EQ(kept.status, plain.status);
+      EXPECT_EQ(kept.chosen, plain.chosen);
+      EXPECT_EQ(kept.nodes, plain.nodes);
+      EXPECT_EQ(kept.cost_bound, plain.cost_bound);
+      EXPECT_LE(static_cast<int>(kept.chosen.size()), shape.fleet);
+      EXPECT_GE(value(kept.chosen), value(start) - 1e-9);
+      if (nodes == -1) {
+        EXPECT_EQ(kept.status, RouteModel::PackStatus::optimal);
+      }
+      if (kept.nodes > 0) ++searched;
+    }
+  }
+  EXPECT_GT(searched, 10);  // the trees were searched, not settled at the root
 }
 
 }  // namespace

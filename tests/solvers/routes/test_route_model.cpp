@@ -1,15 +1,12 @@
 // The route model on models small enough to solve by hand: the LP's duals are feasible and give
 // the LP value (strong duality), and are the expected ones where they are unique; exact packing
 // meets its goal (most score, least distance at a score, coverage), says when nothing meets the
-// rows, and keeps CBC's start solution when the deadline leaves no search; keeping Clp's
-// factorization arrays between the tree's LPs changes no packing.
-#include <algorithm>
+// rows, and keeps CBC's start solution when the deadline leaves no search.
 #include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "models/random.h"
 #include "solvers/deadline.h"
 #include "solvers/routes/route_model.h"
 
@@ -288,74 +285,6 @@ TEST(RouteModel, TheStartIsCbcsIncumbentWhenTheSearchFindsNoBetter) {
   const Packing searched = model.pack(with_search, Deadline());
   EXPECT_EQ(searched.status, PackStatus::optimal);
   EXPECT_EQ(searched.chosen.size(), 1U);
-}
-
-// The route pool's recombination keeps Clp's factorization arrays between the tree's LPs
-// (keep_lp_arrays) for speed only (benchmarks measure the speed): on random coverage models the
-// size of a recombination's, with its settings (node limits, no strong branching, a start, the
-// root solved first), the packing, its status, CBC's node count and bound are the same either way,
-// and the proven optimum is reached. (OsiClp's special option 1, tried instead, fails here.)
-TEST(RouteModel, KeepingClpArraysChangesNoPacking) {
-  int searched = 0;
-  for (std::uint64_t seed = 1; seed <= 12; ++seed) {
-    Rng rng(seed);
-    const int targets = 30 + static_cast<int>(rng.below(31));
-    RouteModel::Shape shape = packing_shape(targets, 2 + static_cast<int>(rng.below(3)));
-    shape.target_rows = RouteModel::TargetRows::coverage;
-    for (int t = 0; t < targets; ++t) shape.target_scores.push_back(static_cast<double>(1 + rng.below(10)));
-    shape.length_weight = 1e-4;
-    RouteModel model(shape);
-    const int routes = 150 + static_cast<int>(rng.below(250));
-    for (int r = 0; r < routes; ++r) {
-      std::vector<int> rows;
-      const int size = 3 + static_cast<int>(rng.below(10));
-      while (static_cast<int>(rows.size()) < size) {
-        const int row = static_cast<int>(rng.below(static_cast<std::uint64_t>(targets)));
-        if (std::find(rows.begin(), rows.end(), row) == rows.end()) rows.push_back(row);
-      }
-      double score = 0.0;
-      for (int row : rows) score += shape.target_scores[static_cast<std::size_t>(row)];
-      model.add_route(rows, score, 10.0 + 40.0 * rng.uniform());
-    }
-    // The coverage objective, maximised: each target's score once, less the weighted lengths.
-    const auto value = [&](const std::vector<int>& chosen) {
-      std::vector<char> covered(static_cast<std::size_t>(targets), 0);
-      double total = 0.0;
-      for (int r : chosen) {
-        total -= shape.length_weight * model.column(r).length;
-        for (int row : model.column(r).rows) covered[static_cast<std::size_t>(row)] = 1;
-      }
-      for (int t = 0; t < targets; ++t) {
-        if (covered[static_cast<std::size_t>(t)] != 0) total += shape.target_scores[static_cast<std::size_t>(t)];
-      }
-      return total;
-    };
-    const std::vector<int> start{0, 1};
-    for (const int nodes : {0, 20, 50, -1}) {
-      RouteModel::PackOptions options;
-      options.cbc.max_nodes = nodes;
-      options.cbc.number_strong = 0;
-      options.cbc.number_before_trust = 0;
-      options.root_first = true;
-      options.start = start;
-      const Packing plain = model.pack(options, Deadline());
-      options.keep_lp_arrays = true;
-      const Packing kept = model.pack(options, Deadline());
-      SCOPED_TRACE(testing::Message() << "seed " << seed << ", node limit " << nodes);
-      ASSERT_TRUE(kept.has_solution);
-      EXPECT_EQ(kept.status, plain.status);
-      EXPECT_EQ(kept.chosen, plain.chosen);
-      EXPECT_EQ(kept.nodes, plain.nodes);
-      EXPECT_EQ(kept.cost_bound, plain.cost_bound);
-      EXPECT_LE(static_cast<int>(kept.chosen.size()), shape.fleet);
-      EXPECT_GE(value(kept.chosen), value(start) - 1e-9);
-      if (nodes == -1) {
-        EXPECT_EQ(kept.status, PackStatus::optimal);
-      }
-      if (kept.nodes > 0) ++searched;
-    }
-  }
-  EXPECT_GT(searched, 10);  // the trees were searched, not settled at the root
 }
 
 }  // namespace
