@@ -25,7 +25,13 @@ namespace uavcover {
 // #16: 6 n, back from the 5 n of 2026-12-18 now that the 2-opt and Or-opt sweeps cost 0.85x the
 // CPU: the extra wait gained 5 runs at the BKS over seeds 1-5 (docs/benchmark.md). The restart
 // scale stays the 6 n it was tuned with, so up to the stop a run takes the same path with either.
-int default_stall_iterations(int reachable_targets) { return std::max(300, 6 * reachable_targets); }
+// #16: with 2 UAVs no decomposition round searches inside the stall, and the runs are cheap; a
+// longer stall takes its place. p7.2.i (seed 1) and p4.2.q (seeds 2, 3) reach their BKS 650
+// iterations after their last gain, past 6n = 588 (docs/benchmark.md).
+int default_stall_iterations(int reachable_targets, int uavs) {
+  const int per_target = uavs == 2 ? 9 : 6;
+  return std::max(300, per_target * reachable_targets);
+}
 int default_restart_iterations(int reachable_targets) { return std::max(25, std::max(300, 6 * reachable_targets) / 4); }
 // #16: the nested runs find their gains early (iterations 5-180 of the problems without a route
 // of p4.3.o, p4.4.m and p5.4.w), so they stop sooner than a whole run.
@@ -110,7 +116,7 @@ class MmasLsSolver final : public Solver {
 
     const int stall_limit = params_.stall_iterations > 0
                                 ? params_.stall_iterations
-                                : default_stall_iterations(static_cast<int>(reachable.size()));
+                                : default_stall_iterations(static_cast<int>(reachable.size()), instance.uavs());
     const int restart_limit =
         params_.restart_after > 0   ? params_.restart_after
         : params_.stall_iterations > 0 ? std::max(25, stall_limit / 4)

@@ -12,10 +12,10 @@ namespace uavcover {
 std::unique_ptr<Solver> make_mmas_ls_solver(const MmasLsParams& params);
 
 // The stall limit used when params.stall_iterations is 0, for an instance with this many
-// reachable targets.
-int default_stall_iterations(int reachable_targets);
+// reachable targets and UAVs: max(300, 6n), and max(300, 9n) with 2 UAVs.
+int default_stall_iterations(int reachable_targets, int uavs);
 // The restart limit (pheromone reset, chain restart) used when restart_after and
-// stall_iterations are both 0.
+// stall_iterations are both 0: a quarter of the 6n stall, for any fleet.
 int default_restart_iterations(int reachable_targets);
 
 }  // namespace uavcover

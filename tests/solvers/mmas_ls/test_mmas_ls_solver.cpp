@@ -156,6 +156,33 @@ TEST(MmasLsSolver, StopsAtTheUpperBoundAndSaysSo) {
   EXPECT_LT(result.stats.iterations, 1000);
 }
 
+// With 2 UAVs the automatic stall is 9 per reachable target instead of 6 (no decomposition round
+// searches inside it); the restart scale is the same for every fleet, and a run that stops on the
+// stall stops exactly that many iterations after its best.
+TEST(MmasLsSolver, TwoUavRunsStallLongerAtTheSameRestartScale) {
+  EXPECT_EQ(default_stall_iterations(98, 2), 882);
+  EXPECT_EQ(default_stall_iterations(98, 3), 588);
+  EXPECT_EQ(default_stall_iterations(98, 4), 588);
+  EXPECT_EQ(default_stall_iterations(98, 1), 588);
+  EXPECT_EQ(default_stall_iterations(98, 5), 588);
+  EXPECT_EQ(default_stall_iterations(20, 2), 300);
+  EXPECT_EQ(default_restart_iterations(98), 147);
+  Rng rng(11);
+  const Instance instance = random_instance(rng, 50, 2, 1.0, true);  // every target reachable
+  MmasLsParams params;
+  params.ants = 1;
+  params.perturbations = 1;
+  const SolveResult result = run(instance, params, 1);
+  ASSERT_TRUE(validate(instance, result.solution).ok());
+  ASSERT_FALSE(result.stats.optimal);  // stopped by the stall, not at the bound
+  const auto& details = result.stats.details;
+  const int reachable = details.at("reachable_targets").get<int>();
+  EXPECT_GT(reachable, 300 / 9);  // so that 9n, not the floor of 300, is the limit
+  EXPECT_EQ(details.at("stall_limit").get<int>(), 9 * reachable);
+  EXPECT_EQ(details.at("restart_limit").get<int>(), std::max(25, std::max(300, 6 * reachable) / 4));
+  EXPECT_EQ(result.stats.iterations, details.at("best_iteration").get<long long>() + 9 * reachable);
+}
+
 TEST(MmasLsSolver, TraceAndProgressAreReported) {
   Rng rng(4);
   const Instance instance = random_instance(rng, 30, 2, 0.5, false);
