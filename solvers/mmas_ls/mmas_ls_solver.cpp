@@ -25,9 +25,8 @@ namespace uavcover {
 // #16: 6 n, back from the 5 n of 2026-12-18 now that the 2-opt and Or-opt sweeps cost 0.85x the
 // CPU: the extra wait gained 5 runs at the BKS over seeds 1-5 (docs/benchmark.md). The restart
 // scale stays the 6 n it was tuned with, so up to the stop a run takes the same path with either.
-// #16: with 2 UAVs no decomposition round searches inside the stall, and the runs are cheap; a
-// longer stall takes its place. p7.2.i (seed 1) and p4.2.q (seeds 2, 3) reach their BKS 650
-// iterations after their last gain, past 6n = 588 (docs/benchmark.md).
+// With 2 UAVs, 9 n: no decomposition round searches inside their stall, and p7.2.i (seed 1) and
+// p4.2.q (seeds 2, 3) reach their BKS 650 iterations after their last gain, past 6 n = 588.
 int default_stall_iterations(int reachable_targets, int uavs) {
   const int per_target = uavs == 2 ? 9 : 6;
   return std::max(300, per_target * reachable_targets);
