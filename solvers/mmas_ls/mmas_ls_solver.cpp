@@ -22,16 +22,29 @@
 
 namespace uavcover {
 
+namespace {
+// At least this many iterations without improvement before a run stops.
+constexpr int kFewestStallIterations = 300;
 // #16: 6 n, back from the 5 n of 2026-12-18 now that the 2-opt and Or-opt sweeps cost 0.85x the
 // CPU: the extra wait gained 5 runs at the BKS over seeds 1-5 (docs/benchmark.md). The restart
-// scale stays the 6 n it was tuned with, so up to the stop a run takes the same path with either.
+// scale stays a quarter of this 6 n stall, which it was tuned with, for every fleet.
+constexpr int kStallPerTarget = 6;
 // With 2 UAVs, 9 n: no decomposition round searches inside their stall, and p7.2.i (seed 1) and
-// p4.2.q (seeds 2, 3) reach their BKS 650 iterations after their last gain, past 6 n = 588.
-int default_stall_iterations(int reachable_targets, int uavs) {
-  const int per_target = uavs == 2 ? 9 : 6;
-  return std::max(300, per_target * reachable_targets);
+// p4.2.q (seeds 2, 3) reach their BKS 650 iterations after their last gain, past 6 n = 588. One
+// UAV and five or more have no round either; they keep 6 n: ch150's 5- and 7-UAV rows (seed 1)
+// gain nothing from 9 n, and one UAV was not measured.
+constexpr int kTwoUavStallPerTarget = 9;
+int stall_for(int reachable_targets, int per_target) {
+  return std::max(kFewestStallIterations, per_target * reachable_targets);
 }
-int default_restart_iterations(int reachable_targets) { return std::max(25, std::max(300, 6 * reachable_targets) / 4); }
+}  // namespace
+
+int default_stall_iterations(int reachable_targets, int uavs) {
+  return stall_for(reachable_targets, uavs == 2 ? kTwoUavStallPerTarget : kStallPerTarget);
+}
+int default_restart_iterations(int reachable_targets) {
+  return std::max(25, stall_for(reachable_targets, kStallPerTarget) / 4);
+}
 // #16: the nested runs find their gains early (iterations 5-180 of the problems without a route
 // of p4.3.o, p4.4.m and p5.4.w), so they stop sooner than a whole run.
 int default_decomposition_stall(int reachable_targets) { return std::max(100, 2 * reachable_targets); }

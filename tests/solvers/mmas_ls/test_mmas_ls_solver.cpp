@@ -179,7 +179,7 @@ TEST(MmasLsSolver, TwoUavRunsStallLongerAtTheSameRestartScale) {
   const int reachable = details.at("reachable_targets").get<int>();
   EXPECT_GT(reachable, 300 / 9);  // so that 9n, not the floor of 300, is the limit
   EXPECT_EQ(details.at("stall_limit").get<int>(), 9 * reachable);
-  EXPECT_EQ(details.at("restart_limit").get<int>(), std::max(25, std::max(300, 6 * reachable) / 4));
+  EXPECT_EQ(details.at("restart_limit").get<int>(), default_restart_iterations(reachable));
   EXPECT_EQ(result.stats.iterations, details.at("best_iteration").get<long long>() + 9 * reachable);
 }
 
