@@ -34,6 +34,8 @@ constexpr int kStallPerTarget = 6;
 // UAV and five or more have no round either; they keep 6 n: ch150's 5- and 7-UAV rows (seed 1)
 // gain nothing from 9 n, and one UAV was not measured.
 constexpr int kTwoUavStallPerTarget = 9;
+// At least this many iterations without improvement before a nested decomposition run stops.
+constexpr int kFewestDecompositionStallIterations = 100;
 int stall_for(int reachable_targets, int per_target) {
   return std::max(kFewestStallIterations, per_target * reachable_targets);
 }
@@ -46,8 +48,12 @@ int default_restart_iterations(int reachable_targets) {
   return std::max(25, stall_for(reachable_targets, kStallPerTarget) / 4);
 }
 // #16: the nested runs find their gains early (iterations 5-180 of the problems without a route
-// of p4.3.o, p4.4.m and p5.4.w), so they stop sooner than a whole run.
-int default_decomposition_stall(int reachable_targets) { return std::max(100, 2 * reachable_targets); }
+// of p4.3.o, p4.4.m and p5.4.w), so they stop sooner than a whole run. 1.5 n rather than 2 n:
+// every one of the 1 935 runs of seeds 1-5 on all 387 ended at the same score and distance, for
+// 0.95x the CPU of the 3-UAV runs and 0.91x of the 4-UAV runs (docs/benchmark.md).
+int default_decomposition_stall(int reachable_targets) {
+  return std::max(kFewestDecompositionStallIterations, 3 * reachable_targets / 2);
+}
 // Decomposition for 3 to 4 UAVs. With 2 the nested run is one route, which the local search already
 // keeps at its best (no gain on p4.2.q, p7.2.i). With more, the problem without one route is nearly
 // the whole problem again: on ch150 (FR = CD, seed 1) with 5, 6 and 7 UAVs a round cost 11.5, 9.5

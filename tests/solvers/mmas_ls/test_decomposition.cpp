@@ -150,6 +150,15 @@ TEST(Decomposition, OffMeansNoNestedRun) {
   EXPECT_EQ(solve(instance, params, 1).stats.details.at("decompositions").get<int>(), 0);
 }
 
+// Each nested run stops 1.5 iterations per reachable target of its subproblem after its best, at
+// least 100: the problems without a route of a 100-target Chao instance get 112 (2n was 150).
+TEST(Decomposition, NestedRunsStallForOneAndAHalfIterationsPerTarget) {
+  EXPECT_EQ(default_decomposition_stall(75), 112);
+  EXPECT_EQ(default_decomposition_stall(98), 147);
+  EXPECT_EQ(default_decomposition_stall(67), 100);
+  EXPECT_EQ(default_decomposition_stall(10), 100);
+}
+
 // With 5 UAVs and more the problem without one route is nearly the whole one: no decomposition.
 TEST(Decomposition, NotFromFiveUavsOn) {
   Rng rng(14);
