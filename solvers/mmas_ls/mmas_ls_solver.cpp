@@ -34,8 +34,10 @@ constexpr int kStallPerTarget = 6;
 // UAV and five or more have no round either; they keep 6 n: ch150's 5- and 7-UAV rows (seed 1)
 // gain nothing from 9 n, and one UAV was not measured.
 constexpr int kTwoUavStallPerTarget = 9;
-// At least this many iterations without improvement before a nested decomposition run stops.
+// At least this many iterations without improvement before a nested decomposition run stops,
+// and the iterations per two reachable targets of its subproblem above that floor (1.5 n).
 constexpr int kFewestDecompositionStallIterations = 100;
+constexpr int kDecompositionStallPerTwoTargets = 3;
 int stall_for(int reachable_targets, int per_target) {
   return std::max(kFewestStallIterations, per_target * reachable_targets);
 }
@@ -52,7 +54,7 @@ int default_restart_iterations(int reachable_targets) {
 // every one of the 1 935 runs of seeds 1-5 on all 387 ended at the same score and distance, for
 // 0.95x the CPU of the 3-UAV runs and 0.91x of the 4-UAV runs (docs/benchmark.md).
 int default_decomposition_stall(int reachable_targets) {
-  return std::max(kFewestDecompositionStallIterations, 3 * reachable_targets / 2);
+  return std::max(kFewestDecompositionStallIterations, kDecompositionStallPerTwoTargets * reachable_targets / 2);
 }
 // Decomposition for 3 to 4 UAVs. With 2 the nested run is one route, which the local search already
 // keeps at its best (no gain on p4.2.q, p7.2.i). With more, the problem without one route is nearly

@@ -18,7 +18,7 @@ int default_stall_iterations(int reachable_targets, int uavs);
 // stall_iterations are both 0: a quarter of the 6n stall, for any fleet.
 int default_restart_iterations(int reachable_targets);
 // The stall limit of each nested decomposition run when params.decomposition_stall is 0, for a
-// subproblem with this many reachable targets: max(100, 1.5n).
+// subproblem with this many reachable targets: max(100, 3n / 2), rounded down.
 int default_decomposition_stall(int reachable_targets);
 
 }  // namespace uavcover

@@ -150,8 +150,9 @@ TEST(Decomposition, OffMeansNoNestedRun) {
   EXPECT_EQ(solve(instance, params, 1).stats.details.at("decompositions").get<int>(), 0);
 }
 
-// Each nested run stops 1.5 iterations per reachable target of its subproblem after its best, at
-// least 100: the problems without a route of a 100-target Chao instance get 112 (2n was 150).
+// Each nested run stops 1.5 iterations per reachable target of its subproblem (rounded down) after
+// its best, at least 100: a subproblem with 75 reachable targets, as the problems without a route
+// of a 100-target Chao instance have, gets 112 (2n was 150).
 TEST(Decomposition, NestedRunsStallForOneAndAHalfIterationsPerTarget) {
   EXPECT_EQ(default_decomposition_stall(75), 112);
   EXPECT_EQ(default_decomposition_stall(98), 147);
