@@ -1,8 +1,8 @@
 #pragma once
-// Fixing one route and solving the rest again (docs/mmas-ls.md, "Decomposition"). A local optimum
-// of the whole search can be far from the best the other UAVs could do around one of its routes:
-// the smaller problem, with one UAV fewer and that route's targets gone, is searched afresh and
-// its best is put back beside the fixed route. The searches live in the caller (a nested run of
+// Fixing some routes and solving the rest again (docs/mmas-ls.md, "Decomposition"). A local optimum
+// of the whole search can be far from the best the other UAVs could do around some of its routes:
+// the smaller problem, with fewer UAVs and the fixed routes' targets gone, is searched afresh and
+// its best is put back beside the fixed routes. The searches live in the caller (a nested run of
 // the same solver); this file builds the subproblems and splices their answers back.
 #include <functional>
 #include <optional>
@@ -18,27 +18,34 @@ namespace uavcover::mmas_ls {
 
 using routes::Plan;
 
-// The instance for every UAV but the one flying route `fixed` of `plan`, over every target that
-// route does not visit (served elsewhere or not at all). Target k of `instance` is `parent[k]` of
-// the plan's instance.
+// The instance for every UAV but those flying routes `fixed` of `plan`, over every target those
+// routes do not visit (served elsewhere or not at all). Target k of `instance` is `parent[k]` of the
+// plan's instance.
 struct Subproblem {
   Instance instance;
   std::vector<NodeIndex> parent;
 };
-Subproblem without_route(const Plan& plan, int fixed);
+Subproblem without_routes(const Plan& plan, const std::vector<int>& fixed);
+
+// Route `anchor` of `plan` and the `count` - 1 non-empty routes nearest to it (the closest pair of
+// their targets; the lower index among equals), `anchor` first. Fewer when the plan has fewer.
+std::vector<int> route_with_nearest(const Plan& plan, int anchor, int count);
 
 // Solves a subproblem; `index` numbers the subproblems of one call, for the caller's random streams.
 using SubproblemSolver = std::function<Solution(const Instance& subproblem, int index)>;
 
-// The routes (as sorted target sets) whose subproblem has been solved: a subproblem is fixed by its
-// route alone, so it is not solved twice in one run.
+// The sorted target sets of the fixed routes whose subproblem has been solved: a subproblem is
+// fixed by those targets alone, so it is not solved twice in one run.
 using SolvedRoutes = std::set<std::vector<NodeIndex>>;
 
-// For each non-empty route of `plan` not in `solved`, in order and while `deadline` allows: `solve`
-// the problem without it (the route then joins `solved`) and put the route back beside the answer.
+// For each non-empty route of `plan` in order, while `deadline` allows: fix routes and `solve` the
+// problem of the others with their UAVs, unless the fixed routes' targets are in `solved` (they
+// then join it), and put the fixed routes back beside the answer. Fixed: the route alone when
+// `nested_uavs` is at least the plan's UAVs less one, else every non-empty route but it and its
+// `nested_uavs` - 1 nearest (route_with_nearest): a block of neighbours left free to trade targets.
 // The best such plan (the first of equals), when it is better than `plan`. Every plan it builds is
 // checked against the flight range.
-std::optional<Plan> resolve_around_each_route(const Plan& plan, const SubproblemSolver& solve,
-                                              const Deadline& deadline, SolvedRoutes& solved);
+std::optional<Plan> resolve_around_route_blocks(const Plan& plan, int nested_uavs, const SubproblemSolver& solve,
+                                                const Deadline& deadline, SolvedRoutes& solved);
 
 }  // namespace uavcover::mmas_ls

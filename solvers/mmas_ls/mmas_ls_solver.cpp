@@ -31,8 +31,8 @@ constexpr int kFewestStallIterations = 300;
 constexpr int kStallPerTarget = 6;
 // With 2 UAVs, 9 n: no decomposition round searches inside their stall, and p7.2.i (seed 1) and
 // p4.2.q (seeds 2, 3) reach their BKS 650 iterations after their last gain, past 6 n = 588. One
-// UAV and five or more have no round either; they keep 6 n: ch150's 5- and 7-UAV rows (seed 1)
-// gain nothing from 9 n, and one UAV was not measured.
+// UAV has no round either and keeps 6 n (not measured); ch150's 5- and 7-UAV rows (seed 1) gained
+// nothing from 9 n when they had no round (they have one since: kFewestDecomposedUavs).
 constexpr int kTwoUavStallPerTarget = 9;
 // At least this many iterations without improvement before a nested decomposition run stops,
 // and the iterations per two reachable targets of its subproblem above that floor (1.5 n).
@@ -56,12 +56,12 @@ int default_restart_iterations(int reachable_targets) {
 int default_decomposition_stall(int reachable_targets) {
   return std::max(kFewestDecompositionStallIterations, kDecompositionStallPerTwoTargets * reachable_targets / 2);
 }
-// Decomposition for 3 to 4 UAVs. With 2 the nested run is one route, which the local search already
-// keeps at its best (no gain on p4.2.q, p7.2.i). With more, the problem without one route is nearly
-// the whole problem again: on ch150 (FR = CD, seed 1) with 5, 6 and 7 UAVs a round cost 11.5, 9.5
-// and 22 s of CPU, more than the rest of the run, and gained nothing (nor with 5 UAVs, seeds 2-5).
+// Decomposition from 3 UAVs. With 2 the nested run is one route, which the local search already
+// keeps at its best (no gain on p4.2.q, p7.2.i). From 5, the nested runs get a block of 3
+// neighbouring routes (decomposition_uavs): the problem without one route was nearly the whole one
+// (ch150, FR = CD, seed 1: rounds of 11.5, 9.5 and 22 s of CPU with 5, 6 and 7 UAVs, no gain),
+// while the block of 3 gives the 5-UAV row the 135 that the run misses without it.
 constexpr int kFewestDecomposedUavs = 3;
-constexpr int kMostDecomposedUavs = 4;
 
 namespace {
 
@@ -193,8 +193,7 @@ class MmasLsSolver final : public Solver {
 
     // Decomposition (decomposition.h): nested runs of this solver, without decomposition, each from
     // its own seed, so the same for any thread count.
-    const bool decomposing = params_.decomposition && !large && instance.uavs() >= kFewestDecomposedUavs &&
-                             instance.uavs() <= kMostDecomposedUavs;
+    const bool decomposing = params_.decomposition && !large && instance.uavs() >= kFewestDecomposedUavs;
     const long long decomposition_point =
         std::max(1LL, std::llround(params_.decomposition_share * static_cast<double>(stall_limit)));
     int decompositions = 0;
@@ -229,8 +228,8 @@ class MmasLsSolver final : public Solver {
                                     static_cast<double>(bound), "decomposition"});
         }
         const double decomposition_start = context.deadline.elapsed_s();
-        std::optional<Plan> resolved =
-            mmas_ls::resolve_around_each_route(best, solve_subproblem, context.deadline, solved_routes);
+        std::optional<Plan> resolved = mmas_ls::resolve_around_route_blocks(
+            best, params_.decomposition_uavs, solve_subproblem, context.deadline, solved_routes);
         if (resolved) local_search.run(*resolved);
         decomposition_time += context.deadline.elapsed_s() - decomposition_start;
         if (resolved && is_better(resolved->objective(), best.objective())) {

@@ -1,7 +1,8 @@
 // Decomposition: the problem without one route keeps every other target, its distances and one UAV
 // fewer; an answer to it goes back beside the fixed route only when the whole plan gets better and
-// fits the range; a route is solved around once; and the solver that decomposes is the same for one
-// and two threads.
+// fits the range; a route is solved around once; from five UAVs a block of neighbouring routes is
+// left free and the others fixed; and the solver that decomposes is the same for one and two
+// threads.
 #include <gtest/gtest.h>
 
 #include <vector>
@@ -32,7 +33,7 @@ TEST(Decomposition, TheProblemWithoutARouteKeepsEveryOtherTargetAndItsDistances)
   Rng rng(31);
   const Instance instance = random_instance(rng, 14, 3, 0.7, false);
   const Plan plan = plan_of(instance, {{1, 2, 3}, {4, 5}, {}});
-  const Subproblem subproblem = without_route(plan, 0);
+  const Subproblem subproblem = without_routes(plan, {0});
   EXPECT_EQ(subproblem.instance.uavs(), 2);
   EXPECT_EQ(subproblem.instance.flight_range(), instance.flight_range());
   ASSERT_EQ(subproblem.instance.num_targets(), 11);
@@ -66,7 +67,7 @@ TEST(Decomposition, ABetterAnswerGoesBackBesideTheFixedRoute) {
     return answer;
   };
   SolvedRoutes solved;
-  const std::optional<Plan> resolved = resolve_around_each_route(plan, solve, Deadline(), solved);
+  const std::optional<Plan> resolved = resolve_around_route_blocks(plan, 2, solve, Deadline(), solved);
   EXPECT_EQ(fixed_sizes, (std::vector<int>{2, 1, 1}));  // one subproblem per non-empty route
   ASSERT_TRUE(resolved.has_value());
   EXPECT_TRUE(valid(*resolved));
@@ -85,9 +86,9 @@ TEST(Decomposition, ARouteAlreadySolvedAroundIsSkipped) {
     return Solution{};
   };
   SolvedRoutes solved;
-  EXPECT_FALSE(resolve_around_each_route(plan_of(instance, {{1, 2}, {3}, {}}), count, Deadline(), solved));
+  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{1, 2}, {3}, {}}), 2, count, Deadline(), solved));
   EXPECT_EQ(calls, 2);
-  EXPECT_FALSE(resolve_around_each_route(plan_of(instance, {{2, 1}, {4}, {3}}), count, Deadline(), solved));
+  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{2, 1}, {4}, {3}}), 2, count, Deadline(), solved));
   EXPECT_EQ(calls, 3);  // only the problem without {4}
 }
 
@@ -96,7 +97,7 @@ TEST(Decomposition, AnAnswerThatIsNoBetterOrTooLongIsRefused) {
   const Plan plan = plan_of(instance, {{1, 2}, {3, 4}, {7}});
   const SubproblemSolver nothing = [](const Instance&, int) { return Solution{}; };
   SolvedRoutes solved;
-  EXPECT_FALSE(resolve_around_each_route(plan, nothing, Deadline(), solved).has_value());
+  EXPECT_FALSE(resolve_around_route_blocks(plan, 2, nothing, Deadline(), solved).has_value());
   // Every target on one route scores more, but no UAV can fly it.
   const SubproblemSolver too_long = [](const Instance& subproblem, int) {
     Solution answer;
@@ -106,7 +107,7 @@ TEST(Decomposition, AnAnswerThatIsNoBetterOrTooLongIsRefused) {
     return answer;
   };
   solved.clear();
-  EXPECT_FALSE(resolve_around_each_route(plan, too_long, Deadline(), solved).has_value());
+  EXPECT_FALSE(resolve_around_route_blocks(plan, 2, too_long, Deadline(), solved).has_value());
 }
 
 // Ranges too short for all targets, and a search that stalls soon, so that the decomposition runs.
@@ -126,7 +127,7 @@ SolveResult solve(const Instance& instance, const MmasLsParams& params, int thre
 }
 
 TEST(Decomposition, TheSolverThatDecomposesIsTheSameForOneAndTwoThreads) {
-  for (int trial = 0; trial < 2; ++trial) {
+  for (int trial = 0; trial < 3; ++trial) {
     const Instance instance = tight_instance(trial);
     const SolveResult results[2] = {solve(instance, stalling_soon(), 1), solve(instance, stalling_soon(), 2)};
     ASSERT_GE(results[0].stats.details.at("decompositions").get<int>(), 1) << "trial " << trial;
@@ -160,13 +161,105 @@ TEST(Decomposition, NestedRunsStallForOneAndAHalfIterationsPerTarget) {
   EXPECT_EQ(default_decomposition_stall(10), 100);
 }
 
-// With 5 UAVs and more the problem without one route is nearly the whole one: no decomposition.
-TEST(Decomposition, NotFromFiveUavsOn) {
+// Five clusters of two targets in a row east of the base, 10 apart; cluster c (1..5) at x = 10 c has
+// targets 2c - 1 and 2c. Five UAVs with range to spare.
+Instance five_clusters_in_a_row() {
+  InstanceBuilder builder;
+  builder.name("five-clusters");
+  builder.add_node(0, Point{0.0, 0.0}, 0);
+  for (int c = 1; c <= 5; ++c) {
+    builder.add_node(2 * c - 1, Point{10.0 * c, 10.0}, 1);
+    builder.add_node(2 * c, Point{10.0 * c, 11.0}, 1);
+  }
+  builder.add_node(11, Point{0.0, 0.0}, 0);
+  builder.fleet(5, 1000.0);
+  return builder.build();
+}
+// Route r flies cluster 3, 1, 5, 2, 4 for r = 0..4; cluster 2's second target (4) is left out.
+Plan clusters_out_of_order(const Instance& instance) {
+  return plan_of(instance, {{5, 6}, {1, 2}, {9, 10}, {3}, {7, 8}});
+}
+
+TEST(Decomposition, TheProblemWithoutTwoRoutesHasTwoUavsFewer) {
+  const Instance instance = five_clusters_in_a_row();
+  const Plan plan = clusters_out_of_order(instance);
+  const Subproblem subproblem = without_routes(plan, {1, 2});
+  EXPECT_EQ(subproblem.instance.uavs(), 3);
+  EXPECT_EQ(subproblem.instance.flight_range(), instance.flight_range());
+  EXPECT_EQ(subproblem.parent, (std::vector<NodeIndex>{0, 3, 4, 5, 6, 7, 8, 11}));
+}
+
+// The nearest routes by their closest targets: cluster 3's neighbours are clusters 2 and 4 (both 10
+// away; the lower route index first among equals), cluster 1's are 2 and then 3.
+TEST(Decomposition, ARoutesNearestAreThoseWithTheClosestTargets) {
+  const Instance instance = five_clusters_in_a_row();
+  const Plan plan = clusters_out_of_order(instance);
+  EXPECT_EQ(route_with_nearest(plan, 0, 3), (std::vector<int>{0, 3, 4}));
+  EXPECT_EQ(route_with_nearest(plan, 0, 2), (std::vector<int>{0, 3}));
+  EXPECT_EQ(route_with_nearest(plan, 1, 3), (std::vector<int>{1, 3, 0}));
+  EXPECT_EQ(route_with_nearest(plan, 2, 1), (std::vector<int>{2}));
+  const Plan with_an_empty_route = plan_of(instance, {{5, 6}, {9, 10}, {3}, {7, 8}, {}});
+  ASSERT_EQ(with_an_empty_route.route_size(4), 0);
+  EXPECT_EQ(route_with_nearest(with_an_empty_route, 1, 9), (std::vector<int>{1, 3, 0, 2}));  // no empty one
+}
+
+// With more UAVs than a nested run gets, each subproblem leaves a block of neighbouring routes free
+// (a route and its nearest) and fixes the others; a block met twice is solved once.
+TEST(Decomposition, FromFiveUavsABlockOfNeighboursIsSolvedAgain) {
+  const Instance instance = five_clusters_in_a_row();
+  const Plan plan = clusters_out_of_order(instance);
+  std::vector<std::vector<NodeIndex>> free_targets;
+  const SubproblemSolver solve = [&](const Instance& subproblem, int) {
+    EXPECT_EQ(subproblem.uavs(), 3);
+    std::vector<NodeIndex> ids;
+    for (NodeIndex t = subproblem.first_target(); t <= subproblem.last_target(); ++t) {
+      ids.push_back(static_cast<NodeIndex>(subproblem.source_id(t)));
+    }
+    free_targets.push_back(ids);
+    Solution answer;
+    // Only the problem of clusters 2-4 gets a better answer: cluster 2 whole.
+    if (ids == std::vector<NodeIndex>{3, 4, 5, 6, 7, 8}) {
+      answer.routes.push_back(Route{sub_targets(subproblem, {3, 4})});
+      answer.routes.push_back(Route{sub_targets(subproblem, {5, 6})});
+      answer.routes.push_back(Route{sub_targets(subproblem, {7, 8})});
+    }
+    return answer;
+  };
+  SolvedRoutes solved;
+  const std::optional<Plan> resolved = resolve_around_route_blocks(plan, 3, solve, Deadline(), solved);
+  // Anchors 0, 1, 2 free clusters 2-4, 1-3 and 3-5; anchors 3 and 4 (clusters 2 and 4) free 1-3
+  // and 3-5 again.
+  EXPECT_EQ(free_targets, (std::vector<std::vector<NodeIndex>>{
+                              {3, 4, 5, 6, 7, 8}, {1, 2, 3, 4, 5, 6}, {4, 5, 6, 7, 8, 9, 10}}));
+  EXPECT_EQ(solved, (SolvedRoutes{{1, 2, 9, 10}, {7, 8, 9, 10}, {1, 2, 3}}));
+  ASSERT_TRUE(resolved.has_value());
+  EXPECT_TRUE(valid(*resolved));
+  EXPECT_EQ(resolved->score(), 10);
+}
+
+// A nested run with at least the UAVs of all routes but one fixes one route at a time, as with
+// three and four UAVs.
+TEST(Decomposition, EnoughNestedUavsFixOneRouteAtATime) {
+  const Instance instance = five_clusters_in_a_row();
+  int calls = 0;
+  const SubproblemSolver count = [&](const Instance& subproblem, int) {
+    ++calls;
+    EXPECT_EQ(subproblem.uavs(), 4);
+    return Solution{};
+  };
+  SolvedRoutes solved;
+  EXPECT_FALSE(resolve_around_route_blocks(clusters_out_of_order(instance), 4, count, Deadline(), solved));
+  EXPECT_EQ(calls, 5);
+}
+
+// From 5 UAVs on the nested runs get three: the solver decomposes there too.
+TEST(Decomposition, FiveUavsDecomposeIntoThreeUavSubproblems) {
   Rng rng(14);
   const Instance instance = random_instance(rng, 60, 5, 0.6, false);
   const SolveResult result = solve(instance, stalling_soon(), 1);
   ASSERT_LT(objective(instance, result.solution).score, *result.stats.bound);  // it stalled
-  EXPECT_EQ(result.stats.details.at("decompositions").get<int>(), 0);
+  EXPECT_GE(result.stats.details.at("decompositions").get<int>(), 1);
+  EXPECT_TRUE(valid(Plan::from_solution(instance, result.solution)));
 }
 
 }  // namespace

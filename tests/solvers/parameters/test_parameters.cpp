@@ -135,7 +135,7 @@ TEST(Parameters, FromJsonRefusesMissingUnknownAndMistypedKeys) {
 // solve --json at the defaults, before this change): same keys, same values, same types (plus the
 // parameters added since: mip orienteering_model, fleet_edge_bound, enumeration_labels,
 // branch_and_price, dual_smoothing, subset_row_cuts and limited_memory_cuts, mmas-ls elite_size,
-// elite_distance, decomposition, decomposition_share and decomposition_stall).
+// elite_distance, decomposition, decomposition_share, decomposition_stall and decomposition_uavs).
 TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
   const SolverOptions defaults;
   EXPECT_EQ(defaults.nn.to_json().dump(), R"({"rule":"nearest-reachable"})");
@@ -145,7 +145,8 @@ TEST(Parameters, DefaultJsonIsWhatResultFilesHeldBefore) {
             R"("tau_max_rule":"initial","tau_min_schedule":"total","trails":"symmetric"})");
   EXPECT_EQ(defaults.mmas_ls.to_json().dump(),
             R"({"acceptance":0.03,"alpha":1.0,"ants":3,"beta":2.0,"candidates":20,"decomposition":true,)"
-            R"("decomposition_share":0.5,"decomposition_stall":0,"elite_distance":0.1,"elite_size":6,)"
+            R"("decomposition_share":0.5,"decomposition_stall":0,"decomposition_uavs":3,"elite_distance":0.1,)"
+            R"("elite_size":6,)"
             R"("iterations":0,"neighbours":12,)"
             R"("p_best":0.05,"perturbations":8,"pool_backoff":1.0,"pool_capacity":3000,"pool_columns":1500,)"
             R"("pool_interval":50,"pool_nodes":50,)"
