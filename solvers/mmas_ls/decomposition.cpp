@@ -74,10 +74,10 @@ std::optional<Plan> resolve_around_route_blocks(const Plan& plan, int nested_uav
     if (deadline.expired()) break;
     const std::vector<int> fixed = fixed_around(plan, anchor, nested_uavs);
     if (fixed.empty()) continue;
-    std::vector<NodeIndex> key;
-    for (const int r : fixed) key.insert(key.end(), plan.route(r).begin(), plan.route(r).end());
-    std::sort(key.begin(), key.end());
-    if (!solved.insert(std::move(key)).second) continue;
+    std::vector<NodeIndex> fixed_targets;
+    for (const int r : fixed) fixed_targets.insert(fixed_targets.end(), plan.route(r).begin(), plan.route(r).end());
+    std::sort(fixed_targets.begin(), fixed_targets.end());
+    if (!solved.emplace(static_cast<int>(fixed.size()), std::move(fixed_targets)).second) continue;
     const Subproblem subproblem = without_routes(plan, fixed);
     const Solution answer = solve(subproblem.instance, index++);
     Solution combined;

@@ -7,6 +7,7 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "models/instance.h"
@@ -34,15 +35,16 @@ std::vector<int> route_with_nearest(const Plan& plan, int anchor, int count);
 // Solves a subproblem; `index` numbers the subproblems of one call, for the caller's random streams.
 using SubproblemSolver = std::function<Solution(const Instance& subproblem, int index)>;
 
-// The sorted target sets of the fixed routes whose subproblem has been solved: a subproblem is
-// fixed by those targets alone, so it is not solved twice in one run.
-using SolvedRoutes = std::set<std::vector<NodeIndex>>;
+// The subproblems solved so far, each as its number of fixed routes and their sorted targets: that
+// pair alone fixes a subproblem (its targets and UAVs), so none is solved twice in one run.
+using SolvedRoutes = std::set<std::pair<int, std::vector<NodeIndex>>>;
 
 // For each non-empty route of `plan` in order, while `deadline` allows: fix routes and `solve` the
-// problem of the others with their UAVs, unless the fixed routes' targets are in `solved` (they
-// then join it), and put the fixed routes back beside the answer. Fixed: the route alone when
+// problem of the others with the UAVs not flying a fixed route, unless it is in `solved` (it then
+// joins it), and put the fixed routes back beside the answer. Fixed: the route alone when
 // `nested_uavs` is at least the plan's UAVs less one, else every non-empty route but it and its
-// `nested_uavs` - 1 nearest (route_with_nearest): a block of neighbours left free to trade targets.
+// `nested_uavs` - 1 nearest (route_with_nearest): a block of neighbours left free to trade targets,
+// with any idle UAV besides; nothing when the plan has no more non-empty routes than `nested_uavs`.
 // The best such plan (the first of equals), when it is better than `plan`. Every plan it builds is
 // checked against the flight range.
 std::optional<Plan> resolve_around_route_blocks(const Plan& plan, int nested_uavs, const SubproblemSolver& solve,

@@ -34,12 +34,12 @@ struct MmasLsParams {
   int elite_size = 6;
   double elite_distance = 0.1;  // least plan_distance between two elite plans
   // Once the best has stalled for decomposition_share of the stall limit: for each route, a nested
-  // run on the problem without it and, beyond decomposition_uavs + 1 UAVs, its nearest routes
-  // (docs/mmas-ls.md, "Decomposition").
+  // run on the problem without it; beyond decomposition_uavs + 1 UAVs, on the problem of it and its
+  // nearest routes, the others fixed (docs/mmas-ls.md, "Decomposition").
   bool decomposition = true;
   double decomposition_share = 0.5;
   int decomposition_stall = 0;  // stall limit of each nested run; 0 = automatic
-  int decomposition_uavs = 3;   // most UAVs a nested run gets: the rest fly fixed routes
+  int decomposition_uavs = 3;   // routes a nested run flies afresh (besides idle UAVs); the rest are fixed
 
   static constexpr param::SetInfo kParameterSet{"mmas-ls", "mmas-ls (docs/mmas-ls.md)", param::Naming::key};
   static auto parameters() {
@@ -144,7 +144,7 @@ struct MmasLsParams {
             .zero_meaning("automatic"),
         param::declare("decomposition_uavs", &P::decomposition_uavs)
             .with_flag("--decomposition-uavs")
-            .with_help("most UAVs of a nested decomposition run; the others keep their routes")
+            .with_help("routes of the best plan each nested decomposition run flies afresh; the others stay")
             .at_least(1),
     };
   }

@@ -32,7 +32,7 @@ constexpr int kStallPerTarget = 6;
 // With 2 UAVs, 9 n: no decomposition round searches inside their stall, and p7.2.i (seed 1) and
 // p4.2.q (seeds 2, 3) reach their BKS 650 iterations after their last gain, past 6 n = 588. One
 // UAV has no round either and keeps 6 n (not measured); ch150's 5- and 7-UAV rows (seed 1) gained
-// nothing from 9 n when they had no round (they have one since: kFewestDecomposedUavs).
+// nothing from 9 n when they had no round (5 UAVs and more have one now, on blocks of routes).
 constexpr int kTwoUavStallPerTarget = 9;
 // At least this many iterations without improvement before a nested decomposition run stops,
 // and the iterations per two reachable targets of its subproblem above that floor (1.5 n).
@@ -52,7 +52,8 @@ int default_restart_iterations(int reachable_targets) {
 // #16: the nested runs find their gains early (iterations 5-180 of the problems without a route
 // of p4.3.o, p4.4.m and p5.4.w), so they stop sooner than a whole run. 1.5 n rather than 2 n:
 // every one of the 1 935 runs of seeds 1-5 on all 387 ended at the same score and distance, for
-// 0.95x the CPU of the 3-UAV runs and 0.91x of the 4-UAV runs (docs/benchmark.md).
+// 0.95x the CPU of the 3-UAV runs and 0.91x of the 4-UAV runs (docs/benchmark.md). Not tuned for
+// the blocks of 5 UAVs and more.
 int default_decomposition_stall(int reachable_targets) {
   return std::max(kFewestDecompositionStallIterations, kDecompositionStallPerTwoTargets * reachable_targets / 2);
 }

@@ -22,6 +22,9 @@ using uavcover::testing::solve_mmas_ls;
 using uavcover::testing::three_clusters;
 using uavcover::testing::valid;
 
+// The default: with three or four UAVs each route is fixed alone, as before the blocks.
+const int kNestedRoutes = MmasLsParams{}.decomposition_uavs;
+
 // The subproblem's targets with these source ids (the test instances number sources like nodes).
 std::vector<NodeIndex> sub_targets(const Instance& subproblem, const std::vector<SourceId>& ids) {
   std::vector<NodeIndex> targets;
@@ -67,16 +70,17 @@ TEST(Decomposition, ABetterAnswerGoesBackBesideTheFixedRoute) {
     return answer;
   };
   SolvedRoutes solved;
-  const std::optional<Plan> resolved = resolve_around_route_blocks(plan, 2, solve, Deadline(), solved);
+  const std::optional<Plan> resolved = resolve_around_route_blocks(plan, kNestedRoutes, solve, Deadline(), solved);
   EXPECT_EQ(fixed_sizes, (std::vector<int>{2, 1, 1}));  // one subproblem per non-empty route
   ASSERT_TRUE(resolved.has_value());
   EXPECT_TRUE(valid(*resolved));
   EXPECT_EQ(resolved->score(), 30);
   EXPECT_EQ(resolved->route_of(1), resolved->route_of(2));
-  EXPECT_EQ(solved, (SolvedRoutes{{1, 2}, {3}, {7}}));
+  EXPECT_EQ(solved, (SolvedRoutes{{1, {1, 2}}, {1, {3}}, {1, {7}}}));
 }
 
-// A subproblem is fixed by its route alone: a route solved around once is not solved around again,
+// With three UAVs a subproblem is fixed by its route alone: a route solved around once is not
+// solved around again,
 // in whatever order it is flown.
 TEST(Decomposition, ARouteAlreadySolvedAroundIsSkipped) {
   const Instance instance = three_clusters(true);
@@ -86,9 +90,9 @@ TEST(Decomposition, ARouteAlreadySolvedAroundIsSkipped) {
     return Solution{};
   };
   SolvedRoutes solved;
-  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{1, 2}, {3}, {}}), 2, count, Deadline(), solved));
+  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{1, 2}, {3}, {}}), kNestedRoutes, count, Deadline(), solved));
   EXPECT_EQ(calls, 2);
-  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{2, 1}, {4}, {3}}), 2, count, Deadline(), solved));
+  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{2, 1}, {4}, {3}}), kNestedRoutes, count, Deadline(), solved));
   EXPECT_EQ(calls, 3);  // only the problem without {4}
 }
 
@@ -97,7 +101,7 @@ TEST(Decomposition, AnAnswerThatIsNoBetterOrTooLongIsRefused) {
   const Plan plan = plan_of(instance, {{1, 2}, {3, 4}, {7}});
   const SubproblemSolver nothing = [](const Instance&, int) { return Solution{}; };
   SolvedRoutes solved;
-  EXPECT_FALSE(resolve_around_route_blocks(plan, 2, nothing, Deadline(), solved).has_value());
+  EXPECT_FALSE(resolve_around_route_blocks(plan, kNestedRoutes, nothing, Deadline(), solved).has_value());
   // Every target on one route scores more, but no UAV can fly it.
   const SubproblemSolver too_long = [](const Instance& subproblem, int) {
     Solution answer;
@@ -107,7 +111,7 @@ TEST(Decomposition, AnAnswerThatIsNoBetterOrTooLongIsRefused) {
     return answer;
   };
   solved.clear();
-  EXPECT_FALSE(resolve_around_route_blocks(plan, 2, too_long, Deadline(), solved).has_value());
+  EXPECT_FALSE(resolve_around_route_blocks(plan, kNestedRoutes, too_long, Deadline(), solved).has_value());
 }
 
 // Ranges too short for all targets, and a search that stalls soon, so that the decomposition runs.
@@ -231,7 +235,7 @@ TEST(Decomposition, FromFiveUavsABlockOfNeighboursIsSolvedAgain) {
   // and 3-5 again.
   EXPECT_EQ(free_targets, (std::vector<std::vector<NodeIndex>>{
                               {3, 4, 5, 6, 7, 8}, {1, 2, 3, 4, 5, 6}, {4, 5, 6, 7, 8, 9, 10}}));
-  EXPECT_EQ(solved, (SolvedRoutes{{1, 2, 9, 10}, {7, 8, 9, 10}, {1, 2, 3}}));
+  EXPECT_EQ(solved, (SolvedRoutes{{2, {1, 2, 9, 10}}, {2, {7, 8, 9, 10}}, {2, {1, 2, 3}}}));
   ASSERT_TRUE(resolved.has_value());
   EXPECT_TRUE(valid(*resolved));
   EXPECT_EQ(resolved->score(), 10);
@@ -252,8 +256,31 @@ TEST(Decomposition, EnoughNestedUavsFixOneRouteAtATime) {
   EXPECT_EQ(calls, 5);
 }
 
-// From 5 UAVs on the nested runs get three: the solver decomposes there too.
-TEST(Decomposition, FiveUavsDecomposeIntoThreeUavSubproblems) {
+// Idle UAVs join the nested run; a plan with no more non-empty routes than a nested run flies
+// leaves no block to fix around.
+TEST(Decomposition, IdleUavsJoinTheNestedRun) {
+  const Instance instance = five_clusters_in_a_row();
+  std::vector<int> uavs;
+  const SubproblemSolver record = [&](const Instance& subproblem, int) {
+    uavs.push_back(subproblem.uavs());
+    return Solution{};
+  };
+  SolvedRoutes solved;
+  // Clusters 3, 1, 5, 2 flown, one UAV idle: each block of three fixes the fourth route, cluster 5
+  // (around clusters 3, 1 and 2) or cluster 1 (around cluster 5).
+  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{5, 6}, {1, 2}, {9, 10}, {3}, {}}), 3, record,
+                                           Deadline(), solved));
+  EXPECT_EQ(uavs, (std::vector<int>{4, 4}));
+  EXPECT_EQ(solved, (SolvedRoutes{{1, {9, 10}}, {1, {1, 2}}}));
+  uavs.clear();
+  solved.clear();
+  EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{5, 6}, {1, 2}, {9, 10}, {}, {}}), 3, record,
+                                           Deadline(), solved));
+  EXPECT_TRUE(uavs.empty());
+}
+
+// From 5 UAVs on the solver decomposes too (into blocks of three routes, above).
+TEST(Decomposition, FromFiveUavsTheSolverDecomposes) {
   Rng rng(14);
   const Instance instance = random_instance(rng, 60, 5, 0.6, false);
   const SolveResult result = solve(instance, stalling_soon(), 1);
