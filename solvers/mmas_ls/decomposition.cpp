@@ -64,7 +64,7 @@ std::vector<int> fixed_around(const Plan& plan, int anchor, int nested_uavs) {
 }  // namespace
 
 std::optional<Plan> resolve_around_route_blocks(const Plan& plan, int nested_uavs, const SubproblemSolver& solve,
-                                                const Deadline& deadline, SolvedRoutes& solved) {
+                                                const Deadline& deadline, SolvedSubproblems& solved) {
   const Instance& instance = plan.instance();
   if (instance.uavs() < 2 || nested_uavs < 1) return std::nullopt;
   std::optional<Plan> best;

@@ -37,7 +37,7 @@ using SubproblemSolver = std::function<Solution(const Instance& subproblem, int 
 
 // The subproblems solved so far, each as its number of fixed routes and their sorted targets: that
 // pair alone fixes a subproblem (its targets and UAVs), so none is solved twice in one run.
-using SolvedRoutes = std::set<std::pair<int, std::vector<NodeIndex>>>;
+using SolvedSubproblems = std::set<std::pair<int, std::vector<NodeIndex>>>;
 
 // For each non-empty route of `plan` in order, while `deadline` allows: fix routes and `solve` the
 // problem of the others with the UAVs not flying a fixed route, unless it is in `solved` (it then
@@ -48,6 +48,6 @@ using SolvedRoutes = std::set<std::pair<int, std::vector<NodeIndex>>>;
 // The best such plan (the first of equals), when it is better than `plan`. Every plan it builds is
 // checked against the flight range.
 std::optional<Plan> resolve_around_route_blocks(const Plan& plan, int nested_uavs, const SubproblemSolver& solve,
-                                                const Deadline& deadline, SolvedRoutes& solved);
+                                                const Deadline& deadline, SolvedSubproblems& solved);
 
 }  // namespace uavcover::mmas_ls

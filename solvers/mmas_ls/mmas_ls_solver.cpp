@@ -198,7 +198,7 @@ class MmasLsSolver final : public Solver {
     const long long decomposition_point =
         std::max(1LL, std::llround(params_.decomposition_share * static_cast<double>(stall_limit)));
     int decompositions = 0;
-    mmas_ls::SolvedRoutes solved_routes;
+    mmas_ls::SolvedSubproblems solved_subproblems;
     int decomposition_gains = 0;
     double decomposition_time = 0.0;
     const auto solve_subproblem = [&](const Instance& subproblem, int index) {
@@ -230,7 +230,7 @@ class MmasLsSolver final : public Solver {
         }
         const double decomposition_start = context.deadline.elapsed_s();
         std::optional<Plan> resolved = mmas_ls::resolve_around_route_blocks(
-            best, params_.decomposition_uavs, solve_subproblem, context.deadline, solved_routes);
+            best, params_.decomposition_uavs, solve_subproblem, context.deadline, solved_subproblems);
         if (resolved) local_search.run(*resolved);
         decomposition_time += context.deadline.elapsed_s() - decomposition_start;
         if (resolved && is_better(resolved->objective(), best.objective())) {

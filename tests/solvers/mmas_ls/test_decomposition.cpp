@@ -69,14 +69,14 @@ TEST(Decomposition, ABetterAnswerGoesBackBesideTheFixedRoute) {
     }
     return answer;
   };
-  SolvedRoutes solved;
+  SolvedSubproblems solved;
   const std::optional<Plan> resolved = resolve_around_route_blocks(plan, kNestedRoutes, solve, Deadline(), solved);
   EXPECT_EQ(fixed_sizes, (std::vector<int>{2, 1, 1}));  // one subproblem per non-empty route
   ASSERT_TRUE(resolved.has_value());
   EXPECT_TRUE(valid(*resolved));
   EXPECT_EQ(resolved->score(), 30);
   EXPECT_EQ(resolved->route_of(1), resolved->route_of(2));
-  EXPECT_EQ(solved, (SolvedRoutes{{1, {1, 2}}, {1, {3}}, {1, {7}}}));
+  EXPECT_EQ(solved, (SolvedSubproblems{{1, {1, 2}}, {1, {3}}, {1, {7}}}));
 }
 
 // With three UAVs a subproblem is fixed by its route alone: a route solved around once is not
@@ -89,7 +89,7 @@ TEST(Decomposition, ARouteAlreadySolvedAroundIsSkipped) {
     ++calls;
     return Solution{};
   };
-  SolvedRoutes solved;
+  SolvedSubproblems solved;
   EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{1, 2}, {3}, {}}), kNestedRoutes, count, Deadline(), solved));
   EXPECT_EQ(calls, 2);
   EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{2, 1}, {4}, {3}}), kNestedRoutes, count, Deadline(), solved));
@@ -100,7 +100,7 @@ TEST(Decomposition, AnAnswerThatIsNoBetterOrTooLongIsRefused) {
   const Instance instance = three_clusters(true);
   const Plan plan = plan_of(instance, {{1, 2}, {3, 4}, {7}});
   const SubproblemSolver nothing = [](const Instance&, int) { return Solution{}; };
-  SolvedRoutes solved;
+  SolvedSubproblems solved;
   EXPECT_FALSE(resolve_around_route_blocks(plan, kNestedRoutes, nothing, Deadline(), solved).has_value());
   // Every target on one route scores more, but no UAV can fly it.
   const SubproblemSolver too_long = [](const Instance& subproblem, int) {
@@ -229,13 +229,13 @@ TEST(Decomposition, FromFiveUavsABlockOfNeighboursIsSolvedAgain) {
     }
     return answer;
   };
-  SolvedRoutes solved;
+  SolvedSubproblems solved;
   const std::optional<Plan> resolved = resolve_around_route_blocks(plan, 3, solve, Deadline(), solved);
   // Anchors 0, 1, 2 free clusters 2-4, 1-3 and 3-5; anchors 3 and 4 (clusters 2 and 4) free 1-3
   // and 3-5 again.
   EXPECT_EQ(free_targets, (std::vector<std::vector<NodeIndex>>{
                               {3, 4, 5, 6, 7, 8}, {1, 2, 3, 4, 5, 6}, {4, 5, 6, 7, 8, 9, 10}}));
-  EXPECT_EQ(solved, (SolvedRoutes{{2, {1, 2, 9, 10}}, {2, {7, 8, 9, 10}}, {2, {1, 2, 3}}}));
+  EXPECT_EQ(solved, (SolvedSubproblems{{2, {1, 2, 9, 10}}, {2, {7, 8, 9, 10}}, {2, {1, 2, 3}}}));
   ASSERT_TRUE(resolved.has_value());
   EXPECT_TRUE(valid(*resolved));
   EXPECT_EQ(resolved->score(), 10);
@@ -251,7 +251,7 @@ TEST(Decomposition, EnoughNestedUavsFixOneRouteAtATime) {
     EXPECT_EQ(subproblem.uavs(), 4);
     return Solution{};
   };
-  SolvedRoutes solved;
+  SolvedSubproblems solved;
   EXPECT_FALSE(resolve_around_route_blocks(clusters_out_of_order(instance), 4, count, Deadline(), solved));
   EXPECT_EQ(calls, 5);
 }
@@ -265,13 +265,13 @@ TEST(Decomposition, IdleUavsJoinTheNestedRun) {
     uavs.push_back(subproblem.uavs());
     return Solution{};
   };
-  SolvedRoutes solved;
+  SolvedSubproblems solved;
   // Clusters 3, 1, 5, 2 flown, one UAV idle: each block of three fixes the fourth route, cluster 5
   // (around clusters 3, 1 and 2) or cluster 1 (around cluster 5).
   EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{5, 6}, {1, 2}, {9, 10}, {3}, {}}), 3, record,
                                            Deadline(), solved));
   EXPECT_EQ(uavs, (std::vector<int>{4, 4}));
-  EXPECT_EQ(solved, (SolvedRoutes{{1, {9, 10}}, {1, {1, 2}}}));
+  EXPECT_EQ(solved, (SolvedSubproblems{{1, {9, 10}}, {1, {1, 2}}}));
   uavs.clear();
   solved.clear();
   EXPECT_FALSE(resolve_around_route_blocks(plan_of(instance, {{5, 6}, {1, 2}, {9, 10}, {}, {}}), 3, record,
