@@ -103,29 +103,45 @@ bool RouteShortening::two_opt(Plan& plan, int r) const {
       NodeIndex a = nodes[i + 1];
       const Distance* from_p = plan.instance().distance_row(p);
       const Distance* from_a = plan.instance().distance_row(a);
-      for (int j = i + 1; j < size; ++j) {
-        if (symmetric_) {
-          // Leg i was there at the certificate: only reversals that break a new leg j + 1.
-          if (use_certificate && route.known.in_order && route.known.old[static_cast<std::size_t>(i)] != 0) {
-            j = route.known.next_new[static_cast<std::size_t>(j) + 1] - 1;
-            if (j >= size) break;
+      // Leg i was there at the certificate: only reversals that break a new leg j + 1.
+      const auto only_new_legs = [&] {
+        return use_certificate && route.known.in_order && route.known.old[static_cast<std::size_t>(i)] != 0;
+      };
+      // One scan, compiled twice: kPlain (symmetric distances, the table kept) screens with array
+      // reads alone. Both try the same reversals in the same order.
+      const auto scan = [&]<bool kPlain>() {
+        bool skip_old = only_new_legs();
+        for (int j = i + 1; j < size; ++j) {
+          if (kPlain || symmetric_) {
+            if (skip_old) {
+              j = route.known.next_new[static_cast<std::size_t>(j) + 1] - 1;
+              if (j >= size) break;
+            }
+            const NodeIndex b = nodes[j + 1];
+            const NodeIndex q = nodes[j + 2];
+            const Distance to_b = kPlain ? from_p[b] : from_row(plan, from_p, p, b);
+            const Distance to_q = kPlain ? from_a[q] : from_row(plan, from_a, a, q);
+            const Distance change = to_b + to_q - legs[i] - legs[j + 1];
+            if (change >= -kDistanceTieTolerance) continue;  // evaluate() would find it no shorter
           }
-          const NodeIndex b = nodes[j + 1];
-          const NodeIndex q = nodes[j + 2];
-          const Distance change = from_row(plan, from_p, p, b) + from_row(plan, from_a, a, q) - legs[i] - legs[j + 1];
-          if (change >= -kDistanceTieTolerance) continue;  // evaluate() would find it no shorter
+          const TwoOpt::Move move{r, i, j};
+          const auto delta = two_opt_.evaluate(plan, move);
+          if (delta && improves(*delta)) {
+            two_opt_.apply(plan, move);
+            route.load(plan, r, use_certificate);
+            nodes = route.path.data();
+            legs = route.leg.data();
+            a = nodes[i + 1];  // the old last of the reversed stretch
+            from_a = plan.instance().distance_row(a);
+            skip_old = only_new_legs();
+            changed = again = true;
+          }
         }
-        const TwoOpt::Move move{r, i, j};
-        const auto delta = two_opt_.evaluate(plan, move);
-        if (delta && improves(*delta)) {
-          two_opt_.apply(plan, move);
-          route.load(plan, r, use_certificate);
-          nodes = route.path.data();
-          legs = route.leg.data();
-          a = nodes[i + 1];  // the old last of the reversed stretch
-          from_a = plan.instance().distance_row(a);
-          changed = again = true;
-        }
+      };
+      if (symmetric_ && from_p != nullptr) {
+        scan.template operator()<true>();
+      } else {
+        scan.template operator()<false>();
       }
     }
   }
@@ -217,34 +233,59 @@ bool RouteShortening::or_opt(Plan& plan, int r) const {
         // for bit: see symmetric_distances), read without the table test of every distance() call.
         const Distance* from_first = plan.instance().distance_row(first_node);
         const Distance* from_last = plan.instance().distance_row(last_node);
-        const auto d_first = [&](NodeIndex x) { return from_row(plan, from_first, first_node, x); };
-        const auto d_last = [&](NodeIndex x) { return from_row(plan, from_last, last_node, x); };
         // The segment and its two legs were there at the certificate: only gaps at new legs.
         const bool old_segment = use_certificate && route.known.next_new[static_cast<std::size_t>(i)] > last + 1;
-        bool moved = false;
-        for (int c = 0; c < count && !moved; ++c) {
-          if (old_segment) {
-            c = route.known.next_new[static_cast<std::size_t>(c)];
-            if (c >= count) break;
-          }
-          const int gap = near_ == nullptr ? c : near_gaps[static_cast<std::size_t>(c)];
-          if (gap < 0 || gap > size || (gap >= i && gap <= i + length)) continue;
+        const auto try_move = [&](int gap, bool reversed) {
+          const OrOpt::Move move{r, i, length, gap, reversed};
+          const auto delta = or_opt_.evaluate(plan, move);
+          if (!delta || !improves(*delta)) return false;
+          or_opt_.apply(plan, move);
+          route.load(plan, r, use_certificate);
+          changed = again = true;
+          return true;
+        };
+        // The screens of one gap, compiled twice: kPlain is the common case (every gap, symmetric
+        // distances, the table kept), whose screens are array reads alone, without the tests the
+        // general case needs in its innermost loop. Both try the same moves in the same order.
+        const auto try_gap = [&]<bool kPlain>(int gap) {
+          const auto d_first = [&](NodeIndex x) {
+            return kPlain ? from_first[x] : from_row(plan, from_first, first_node, x);
+          };
+          const auto d_last = [&](NodeIndex x) {
+            return kPlain ? from_last[x] : from_row(plan, from_last, last_node, x);
+          };
+          const bool screened = kPlain || symmetric_;
           const NodeIndex a = nodes[gap];
           const NodeIndex b = nodes[gap + 1];
           const Distance base = removed - legs[gap];
-          for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
-            if (symmetric_) {
-              const Distance screen = reversed ? base + d_last(a) + d_first(b) : base + d_first(a) + d_last(b);
-              if (screen >= -kDistanceTieTolerance) continue;
+          if ((!screened || base + d_first(a) + d_last(b) < -kDistanceTieTolerance) && try_move(gap, false)) {
+            return true;
+          }
+          return length > 1 && (!screened || base + d_last(a) + d_first(b) < -kDistanceTieTolerance) &&
+                 try_move(gap, true);
+        };
+        if (near_ == nullptr && symmetric_ && from_first != nullptr && from_last != nullptr) {
+          // The gaps before the segment, then those after it: no test of each gap against it.
+          const auto scan_gaps = [&](int from, int to) {
+            for (int gap = from; gap <= to; ++gap) {
+              if (old_segment) {
+                gap = route.known.next_new[static_cast<std::size_t>(gap)];
+                if (gap > to) break;
+              }
+              if (try_gap.template operator()<true>(gap)) return true;
             }
-            const OrOpt::Move move{r, i, length, gap, reversed != 0};
-            const auto delta = or_opt_.evaluate(plan, move);
-            if (delta && improves(*delta)) {
-              or_opt_.apply(plan, move);
-              route.load(plan, r, use_certificate);
-              changed = again = moved = true;
-              break;
+            return false;
+          };
+          if (!scan_gaps(0, i - 1)) scan_gaps(i + length + 1, size);
+        } else {
+          for (int c = 0; c < count; ++c) {
+            if (old_segment) {
+              c = route.known.next_new[static_cast<std::size_t>(c)];
+              if (c >= count) break;
             }
+            const int gap = near_ == nullptr ? c : near_gaps[static_cast<std::size_t>(c)];
+            if (gap < 0 || gap > size || (gap >= i && gap <= i + length)) continue;
+            if (try_gap.template operator()<false>(gap)) break;
           }
         }
       }

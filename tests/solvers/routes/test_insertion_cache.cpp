@@ -3,6 +3,7 @@
 // carry entries over to other routes; the "without" helpers agree with an explicit reduced route.
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <vector>
 
 #include "models/random.h"
@@ -145,6 +146,14 @@ TEST(InsertionCache, WithoutHelpersMatchTheReducedRoute) {
           EXPECT_EQ(without.gap, expected.gap);
           EXPECT_EQ(without.cost, expected.cost);
           EXPECT_EQ(insertion_cost_without(plan, r, index, without.gap, node), without.cost);
+          // The first cheapest gap by brute force over insertion_cost_without (detour() per gap).
+          Insertion brute{0, std::numeric_limits<Distance>::infinity()};
+          for (int gap = 0; gap < plan.route_size(r); ++gap) {
+            const Distance cost = insertion_cost_without(plan, r, index, gap, node);
+            if (cost < brute.cost) brute = {gap, cost};
+          }
+          EXPECT_EQ(without.gap, brute.gap);
+          EXPECT_EQ(without.cost, brute.cost);  // bit-identical
           // The O(1) bound never exceeds the exact cost (up to rounding of the same sums).
           EXPECT_LE(insertion_bound_without(plan, r, index, node), without.cost + 1e-9);
         }
