@@ -67,22 +67,16 @@ Distance insertion_cost_without(const Plan& plan, int r, int index, int gap, Nod
 Insertion cheapest_insertion_without(const Plan& plan, int r, int index, NodeIndex node) {
   const int size = plan.route_size(r);
   if (size == 1) return {0, insertion_cost_without(plan, r, index, 0, node)};
-  const auto& targets = plan.route(r);
   if (const Distance* from_node = plan.instance().distance_row(node); from_node != nullptr) {
-    const std::span<const NodeIndex> route(targets);
+    const std::span<const NodeIndex> route(plan.route(r));
     const auto removed = static_cast<std::size_t>(index);
     return cheapest_gap_from_rows(plan.instance(), from_node, node, route.first(removed),
                                   route.subspan(removed + 1));
   }
-  // The loop of insertion_cost_without with the route looked up once.
-  const auto reduced_at = [&](int k) -> NodeIndex {
-    if (k < 0) return Instance::start_depot();
-    if (k >= size - 1) return plan.instance().end_depot();
-    return targets[static_cast<std::size_t>(k < index ? k : k + 1)];
-  };
+  // No table (large instances): gap by gap, where each distance is computed anyway.
   Insertion best{0, std::numeric_limits<Distance>::infinity()};
   for (int gap = 0; gap < size; ++gap) {
-    const Distance cost = detour(plan.instance(), reduced_at(gap - 1), node, reduced_at(gap));
+    const Distance cost = insertion_cost_without(plan, r, index, gap, node);
     if (cost < best.cost) best = {gap, cost};
   }
   return best;

@@ -130,36 +130,58 @@ TEST(InsertionCache, CopiesAndAssignmentsDoNotReuseEntriesOfOtherContent) {
   expect_cache_exact(copy);
 }
 
+// Every "without" helper on every (route, removed target, unrouted target) of the plan, against
+// the cheapest insertion into the explicit reduced route and a gap-by-gap scan.
+void expect_without_helpers_exact(const Plan& plan) {
+  const Instance& instance = plan.instance();
+  for (int r = 0; r < plan.num_routes(); ++r) {
+    for (int index = 0; index < plan.route_size(r); ++index) {
+      std::vector<NodeIndex> reduced = plan.route(r);
+      reduced.erase(reduced.begin() + index);
+      for (NodeIndex node : plan.unrouted()) {
+        const Insertion expected = cheapest_insertion(instance, reduced, node);
+        const Insertion without = cheapest_insertion_without(plan, r, index, node);
+        ASSERT_EQ(without.gap, expected.gap);
+        ASSERT_EQ(without.cost, expected.cost);
+        ASSERT_EQ(insertion_cost_without(plan, r, index, without.gap, node), without.cost);
+        // The first cheapest gap by brute force over insertion_cost_without (detour() per gap).
+        Insertion brute{0, std::numeric_limits<Distance>::infinity()};
+        for (int gap = 0; gap < plan.route_size(r); ++gap) {
+          const Distance cost = insertion_cost_without(plan, r, index, gap, node);
+          if (cost < brute.cost) brute = {gap, cost};
+        }
+        ASSERT_EQ(without.gap, brute.gap);
+        ASSERT_EQ(without.cost, brute.cost);  // bit-identical
+        // The O(1) bound never exceeds the exact cost (up to rounding of the same sums).
+        ASSERT_LE(insertion_bound_without(plan, r, index, node), without.cost + 1e-9);
+      }
+    }
+  }
+}
+
 TEST(InsertionCache, WithoutHelpersMatchTheReducedRoute) {
   Rng rng(31);
   for (int trial = 0; trial < 30; ++trial) {
     const Instance instance = random_instance(rng, 12, 2, 3.0, rng.below(2) == 0);
     Plan plan(instance);
     for (int step = 0; step < 40; ++step) random_edit(plan, rng);
-    for (int r = 0; r < plan.num_routes(); ++r) {
-      for (int index = 0; index < plan.route_size(r); ++index) {
-        std::vector<NodeIndex> reduced = plan.route(r);
-        reduced.erase(reduced.begin() + index);
-        for (NodeIndex node : plan.unrouted()) {
-          const Insertion expected = cheapest_insertion(instance, reduced, node);
-          const Insertion without = cheapest_insertion_without(plan, r, index, node);
-          EXPECT_EQ(without.gap, expected.gap);
-          EXPECT_EQ(without.cost, expected.cost);
-          EXPECT_EQ(insertion_cost_without(plan, r, index, without.gap, node), without.cost);
-          // The first cheapest gap by brute force over insertion_cost_without (detour() per gap).
-          Insertion brute{0, std::numeric_limits<Distance>::infinity()};
-          for (int gap = 0; gap < plan.route_size(r); ++gap) {
-            const Distance cost = insertion_cost_without(plan, r, index, gap, node);
-            if (cost < brute.cost) brute = {gap, cost};
-          }
-          EXPECT_EQ(without.gap, brute.gap);
-          EXPECT_EQ(without.cost, brute.cost);  // bit-identical
-          // The O(1) bound never exceeds the exact cost (up to rounding of the same sums).
-          EXPECT_LE(insertion_bound_without(plan, r, index, node), without.cost + 1e-9);
-        }
-      }
-    }
+    expect_without_helpers_exact(plan);
   }
+}
+
+// Above kKeptMatrixNodes the instance keeps no table and every scan takes its gap-by-gap path:
+// the same answers there.
+TEST(InsertionCache, WithoutTheKeptTableTheScansMatchToo) {
+  Rng rng(47);
+  const Instance instance = random_instance(rng, static_cast<int>(kKeptMatrixNodes), 2, 3.0, false);
+  ASSERT_EQ(instance.distance_row(Instance::start_depot()), nullptr) << "the table is kept: nothing tested";
+  Plan plan(instance);
+  for (int step = 0; step < 60; ++step) {
+    random_edit(plan, rng);
+    if (step % 20 == 19) expect_cache_exact(plan);
+  }
+  ASSERT_GT(plan.route_size(0) + plan.route_size(1), 5) << "the edits left the routes too short to test";
+  expect_without_helpers_exact(plan);
 }
 
 }  // namespace
